@@ -91,7 +91,7 @@ endif()
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   # core tests: plain gtest, no ROS master
-  foreach(t superquadric contact force world params metrics scene mesh alloc)
+  foreach(t superquadric contact force world params metrics scene mesh alloc golden)
     catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp test/core/sim_test_context.cpp)
     target_include_directories(test_core_${t} PRIVATE test/core)
     target_link_libraries(test_core_${t} domino_sim_core ${GTEST_MAIN_LIBRARIES})
