@@ -19,6 +19,7 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(tsl-robin-map REQUIRED)
 
 add_message_files(FILES ContactEvent.msg WaveState.msg)
 add_service_files(FILES Restart.srv Step.srv)
@@ -34,17 +35,26 @@ catkin_package(
 # ---------------------------------------------------------------------------
 # DEM core: Eigen, yaml-cpp and the standard library only (no catkin, no ROS)
 add_library(domino_sim_core
+  src/core/broad_phase.cpp
   src/core/contact.cpp
+  src/core/contact_cache.cpp
+  src/core/contact_state.cpp
   src/core/force.cpp
+  src/core/forces.cpp
+  src/core/integrator.cpp
   src/core/mesh.cpp
   src/core/metrics.cpp
+  src/core/model.cpp
+  src/core/narrow_phase.cpp
   src/core/params.cpp
   src/core/scene.cpp
+  src/core/sleep.cpp
   src/core/superquadric.cpp
   src/core/world.cpp
+  src/core/world_rest.cpp
 )
 target_include_directories(domino_sim_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
-target_link_libraries(domino_sim_core PUBLIC yaml-cpp)
+target_link_libraries(domino_sim_core PUBLIC yaml-cpp tsl::robin_map)
 target_compile_options(domino_sim_core PRIVATE -Wall -Wextra)
 if(DOMINO_SIM_NATIVE)
   target_compile_options(domino_sim_core PUBLIC -march=native)
@@ -91,7 +101,7 @@ endif()
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   # core tests: plain gtest, no ROS master
-  foreach(t superquadric contact force world params metrics scene mesh alloc golden)
+  foreach(t superquadric contact force world params metrics scene mesh alloc golden broad_phase)
     catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp test/core/sim_test_context.cpp)
     target_include_directories(test_core_${t} PRIVATE test/core)
     target_link_libraries(test_core_${t} domino_sim_core ${GTEST_MAIN_LIBRARIES})

@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <stdexcept>
 
+#include "domino_sim/core/forces.h"
+#include "domino_sim/core/narrow_phase.h"
 #include "domino_sim/core/params.h"
 
 namespace domino_sim {
@@ -13,27 +14,10 @@ namespace core {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// q (x) (0, w) as (w, x, y, z) coefficients
-inline Vec4 quatTimesPure(const Quat& q, const Vec3& w) {
-  const Vec3 qv = q.vec();
-  const Vec3 v = q.w() * w + qv.cross(w);
-  return Vec4(-qv.dot(w), v.x(), v.y(), v.z());
-}
-inline Vec4 quatTimesPure(const Vec4& q, const Vec3& w) {
-  return quatTimesPure(Quat(q[0], q[1], q[2], q[3]), w);
-}
-inline Vec4 toVec4(const Quat& q) { return Vec4(q.w(), q.x(), q.y(), q.z()); }
-inline Quat toQuat(const Vec4& c) { return Quat(c[0], c[1], c[2], c[3]).normalized(); }
-
-// exp of a rotation vector as a unit quaternion
-inline Quat expMap(const Vec3& phi) {
-  const double a = phi.norm();
-  if (a < 1e-12) return Quat(1.0, 0.5 * phi.x(), 0.5 * phi.y(), 0.5 * phi.z()).normalized();
-  const Vec3 ax = phi / a;
-  return Quat(Eigen::AngleAxisd(a, ax));
-}
+// The broad-phase box of a body exceeds its narrow-phase box by this much (m), more than
+// the slack of the oriented-box test itself (1e-12 of the extents), so that every pair the
+// test can pass is in the contact cache.
+constexpr double kBoxSlack = 1e-9;
 
 std::string fmtDouble(double v) {
   char buf[32];
@@ -41,17 +25,25 @@ std::string fmtDouble(double v) {
   return buf;
 }
 
+std::string domino(int i) { return "domino " + std::to_string(i + 1); }
+
 }  // namespace
 
 World::World(const SimConfig& cfg) : World(cfg, dominoRow(cfg)) {}
 
-World::World(const SimConfig& cfg, const Scene& scene) : cfg_(cfg) {
+World::World(const SimConfig& cfg, const Scene& scene, const WorldOptions& opt) {
   const std::string err = validateConfig(cfg);
   if (!err.empty()) throw std::invalid_argument(err);
-  init(scene);
+  m_ = buildModel(cfg, scene);
+  init(scene, cfg.solver.sleep && opt.shared_settling);
 }
 
-void World::init(const Scene& scene) {
+World::World(const SimConfig& cfg, const Scene& scene, GhostTag) {
+  m_ = buildModel(cfg, scene);
+  init(scene, false);
+}
+
+void World::init(const Scene& scene, bool rest_groups) {
   scene_ = scene;
   const std::size_t n = scene.bodies.size();
   st_ = SimState();
@@ -59,77 +51,58 @@ void World::init(const Scene& scene) {
   st_.q.resize(n);
   st_.v.resize(n);
   st_.w.resize(n);
-  st_.awake.assign(n, 1);
-  shape_.resize(n);
-  inv_mass_.resize(n);
-  inertia_.resize(n);
-  inv_inertia_.resize(n);
-  radius_.resize(n);
-  R_.resize(n);
-  f_.assign(n, Vec3::Zero());
-  tau_.assign(n, Vec3::Zero());
-  for (int k = 0; k < 2; ++k) {
-    a_hist_[k].assign(n, Vec3::Zero());
-    v_hist_[k].assign(n, Vec3::Zero());
-    al_hist_[k].assign(n, Vec3::Zero());
-    qd_hist_[k].assign(n, Vec4::Zero());
-  }
-  a_last_.assign(n, Vec3::Zero());
-  d0_.assign(n, Derivs{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec4::Zero()});
-  al_last_.assign(n, Vec3::Zero());
-  hist_.assign(n, 0);
-  x_prev_.resize(n);
-  v_prev_.resize(n);
-  w_prev_.resize(n);
-  q_prev_.resize(n);
-  still_time_.assign(n, 0.0);
-  sleep_cand_.assign(n, 0);
-  anchor_x_.assign(n, Vec3::Zero());
-  anchor_q_.assign(n, Quat::Identity());
-
-  double min_half = kInf;
-  for (const ShapeDef& s : scene.shapes) min_half = std::min(min_half, s.shape.half().minCoeff());
-  max_depth_ = cfg_.solver.max_overlap_ratio * min_half;
-  box_margin_ = std::min(2e-4, 0.05 * min_half);
-
+  st_.awake.assign(n, 0);
+  bw_.R.resize(n);
+  bw_.f.assign(n, Vec3::Zero());
+  bw_.tau.assign(n, Vec3::Zero());
+  hist_.resize(n);
+  sleep_.resize(n);
+  awake_.reset(n);
+  floor_.assign(n, ContactState());
   for (std::size_t i = 0; i < n; ++i) {
     const BodyInit& b = scene.bodies[i];
-    if (b.shape < 0 || static_cast<std::size_t>(b.shape) >= scene.shapes.size())
-      throw std::invalid_argument("scene: body shape index out of range");
-    const ShapeDef& s = scene.shapes[b.shape];
-    shape_[i] = b.shape;
-    inv_mass_[i] = 1.0 / s.mass.mass;
-    inertia_[i] = s.mass.inertia;
-    inv_inertia_[i] = s.mass.inertia.cwiseInverse();
-    radius_[i] = s.shape.boundingRadius();
     st_.x[i] = b.x;
     st_.q[i] = b.q.normalized();
     st_.v[i] = b.v;
-    R_[i] = st_.q[i].toRotationMatrix();
-    st_.w[i] = R_[i].transpose() * b.w;
+    bw_.R[i] = st_.q[i].toRotationMatrix();
+    st_.w[i] = bw_.R[i].transpose() * b.w;
   }
 
-  pairs_.clear();
-  const int window = cfg_.solver.pair_window;
-  for (std::size_t i = 0; i < n; ++i)
-    for (int d = 1; d <= window && i + d < n; ++d) {
-      PairSlot s;
-      s.a = static_cast<int>(i);
-      s.b = static_cast<int>(i + d);
-      s.law = makePairLaw(cfg_.contact, mass(s.a).mass, mass(s.b).mass, cfg_.contact.mu_dd);
-      pairs_.push_back(s);
-    }
-  floor_.assign(n, FloorSlot());
-  for (std::size_t i = 0; i < n; ++i)
-    floor_[i].law = makePairLaw(cfg_.contact, mass(i).mass, kInf, cfg_.contact.mu_df);
+  // the broad phase: every body's box in the grid, a contact for every overlapping pair
+  const std::size_t reserve = std::min<std::size_t>(3 * n, 4096) + 64;
+  broad_.reset(m_.cell_size, n);
+  pairs_.reset(n, reserve);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int b = static_cast<int>(i);
+    const Aabb tight = orientedBoxBounds(m_.box_half[m_.shape[b]], Pose{st_.x[b], bw_.R[b]}, kBoxSlack);
+    broad_.setFatBox(b, tight.grown(m_.fat_margin));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const int a = static_cast<int>(i);
+    broad_.query(a, [&](int j) {
+      if (j > a && pairs_.find(a, j) < 0) pairs_.create(a, j);
+    });
+  }
+  // scratch of the step loop, sized so that a wave does not reallocate it
+  touched_.reserve(reserve);
+  drop_.reserve(64);
+  prev_.reserve(std::min<std::size_t>(n, 4096));
 
   events_.clear();
-  events_.reserve(4 * (pairs_.size() + n) + 64);
+  events_.reserve(std::min<std::size_t>(4 * n, 4096) + 64);
   const std::size_t np = n > 0 ? n - 1 : 0;
   metrics_.contact_times.assign(np, kNoValue);
   metrics_.contact_heights.assign(np, kNoValue);
   metrics_.contact_speeds.assign(np, kNoValue);
   metrics_.front = n > 0 ? 1 : 0;
+
+  // every body is awake and starts its integrator, but for those that settle together
+  rest_of_.assign(n, -1);
+  if (rest_groups) formRestGroups(scene);
+  for (std::size_t i = 0; i < n; ++i)
+    if (rest_of_[i] < 0) awake_.add(static_cast<int>(i), st_);
+  awake_.sorted();
+  stats_.cached_pairs = pairs_.size();
 }
 
 void World::fail(const std::string& msg) {
@@ -137,345 +110,27 @@ void World::fail(const std::string& msg) {
   error_ = msg;
 }
 
-void World::solvePair(PairSlot& s) {
-  s.solved_step = eval_id_;
-  ++stats_.pair_tests;
-  const Pose pa{st_.x[s.a], R_[s.a]}, pb{st_.x[s.b], R_[s.b]};
-  const Superquadric& A = shape(s.a);
-  const Superquadric& B = shape(s.b);
-  if (!boxesOverlap(A.half(), pa, B.half(), pb, box_margin_)) {
-    s.near = false;
-    s.hist.reset();
-    return;
-  }
-  s.near = true;
-  SolveInfo info;
-  s.geom = pairContact(A, pa, B, pb, s.hist, &info);
-  ++stats_.pair_solves;
-  stats_.newton_iterations += info.iterations;
-  if (info.cold) ++stats_.cold_starts;
-  if (info.fallback) ++stats_.fallbacks;
-}
-
-void World::wake(int k) {
-  // the history of a body at rest is all zeros (set when it fell asleep) and stays valid
-  st_.awake[k] = 1;
-  still_time_[k] = 0.0;
-}
-
-ContactForce World::applyContact(int a, int b, const ContactGeom& g, const PairLaw& law,
-                                 Vec3& delta_t) {
-  const Vec3 rb = g.point - st_.x[b];
-  Vec3 vrel = st_.v[b] + (R_[b] * st_.w[b]).cross(rb);
-  Vec3 ra = Vec3::Zero();
-  if (a >= 0) {
-    ra = g.point - st_.x[a];
-    vrel -= st_.v[a] + (R_[a] * st_.w[a]).cross(ra);
-  }
-  const ContactForce cf = contactForce(law, g.normal, g.depth, vrel, cfg_.solver.dt, delta_t);
-  f_[b] += cf.force;
-  tau_[b] += rb.cross(cf.force);
-  if (a >= 0) {
-    f_[a] -= cf.force;
-    tau_[a] -= ra.cross(cf.force);
-  }
-  return cf;
-}
-
-ContactEvent World::makeEvent(int a, int b, ContactEventKind kind, const ContactGeom& g) const {
-  ContactEvent e;
-  e.body_a = a < 0 ? 0u : static_cast<std::uint32_t>(a + 1);
-  e.body_b = static_cast<std::uint32_t>(b + 1);
-  e.kind = kind;
-  e.time = st_.time;
-  e.point = g.point;
-  e.normal = g.normal;
-  e.overlap = g.depth;
-  e.height = g.point.z();
-  return e;
-}
-
-bool World::evaluate() {
-  const double dt = cfg_.solver.dt;
-  const double t = st_.time;
-  const std::size_t n = bodyCount();
-  const bool sleep = cfg_.solver.sleep;
-  std::uint8_t* awake = st_.awake.data();
-  ++eval_id_;
-
-  // poses
-  for (std::size_t i = 0; i < n; ++i)
-    if (awake[i]) R_[i] = st_.q[i].toRotationMatrix();
-
-  // broad and narrow phase of the pairs that have an awake body
-  for (PairSlot& s : pairs_)
-    if (awake[s.a] || awake[s.b]) solvePair(s);
-
-  // wake sleeping bodies that an awake body touches anew, or whose contact with an awake
-  // body has changed by more than wake_overlap since they fell asleep; solve their pairs
-  if (sleep) {
-    bool woke = true;
-    while (woke) {
-      woke = false;
-      for (PairSlot& s : pairs_) {
-        if (s.solved_step != eval_id_ || awake[s.a] == awake[s.b]) continue;
-        const double d = s.near ? std::max(s.geom.depth, 0.0) : 0.0;
-        const bool disturbed = s.active ? std::abs(d - s.sleep_depth) > cfg_.solver.wake_overlap
-                                        : d > 0.0;
-        if (disturbed) {
-          wake(awake[s.a] ? s.b : s.a);
-          woke = true;
-        }
-      }
-      if (woke)
-        for (PairSlot& s : pairs_)
-          if (s.solved_step != eval_id_ && (awake[s.a] || awake[s.b])) solvePair(s);
-    }
-  }
-
-  // gravity
-  const Vec3 g(0.0, 0.0, -cfg_.solver.gravity);
-  int awake_count = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!awake[i]) continue;
-    ++awake_count;
-    f_[i] = g / inv_mass_[i];
-    tau_[i].setZero();
-  }
-  int contacts = 0;
-
-  // pair forces and events
-  for (PairSlot& s : pairs_) {
-    if (s.solved_step != eval_id_) {
-      contacts += s.active;  // asleep pair, kept as it was
-      continue;
-    }
-    const ContactGeom& geo = s.geom;
-    if (s.near && !std::isfinite(geo.depth)) {
-      fail("numerical blow-up: contact solve between domino " + std::to_string(s.a + 1) +
-           " and domino " + std::to_string(s.b + 1) + " returned a non-finite overlap");
-      return false;
-    }
-    if (s.near && geo.depth > 0.0) {
-      if (geo.depth > max_depth_) {
-        fail("numerical blow-up: overlap " + fmtDouble(geo.depth) + " m between domino " +
-             std::to_string(s.a + 1) + " and domino " + std::to_string(s.b + 1) +
-             " exceeds the bound " + fmtDouble(max_depth_) +
-             " m (max_overlap_ratio times the smallest half length)");
-        return false;
-      }
-      const ContactForce cf = applyContact(s.a, s.b, geo, s.law, s.delta_t);
-      ++contacts;
-      if (!s.active) {
-        s.active = true;
-        s.begin_time = t;
-        s.peak_fn = 0.0;
-        ContactEvent e = makeEvent(s.a, s.b, ContactEventKind::kBegin, geo);
-        e.normal_force = cf.fn;
-        e.tangential_force = cf.ft;
-        e.normal_speed = -cf.vn;
-        events_.push_back(e);
-        // wave measurements: first contact of neighbours
-        if (s.b == s.a + 1 && std::isnan(metrics_.contact_times[s.a])) {
-          double tc = t;
-          if (s.have_last_depth && s.last_depth <= 0.0)
-            tc = t - dt * geo.depth / (geo.depth - s.last_depth);
-          metrics_.contact_times[s.a] = tc;
-          metrics_.contact_heights[s.a] = geo.point.z();
-          metrics_.contact_speeds[s.a] = -cf.vn;
-          metrics_.front = std::max(metrics_.front, s.b + 1);
-        }
-      }
-      s.peak_fn = std::max(s.peak_fn, cf.fn);
-      s.last_ft = cf.ft;
-    } else if (s.active) {
-      s.active = false;
-      s.delta_t.setZero();
-      ContactEvent e = makeEvent(s.a, s.b, ContactEventKind::kEnd, geo);
-      e.normal_force = s.peak_fn;
-      e.tangential_force = s.last_ft;
-      e.duration = t - s.begin_time;
-      events_.push_back(e);
-    }
-    s.have_last_depth = s.near;
-    s.last_depth = s.near ? geo.depth : 0.0;
-  }
-
-  // floor contacts
-  if (scene_.floor) {
-    for (std::size_t i = 0; i < n; ++i) {
-      FloorSlot& fs = floor_[i];
-      if (!awake[i]) {
-        contacts += fs.active;
-        continue;
-      }
-      const ContactGeom geo = floorContact(shape(i), Pose{st_.x[i], R_[i]});
-      fs.geom = geo;
-      const int b = static_cast<int>(i);
-      if (geo.depth > 0.0) {
-        if (geo.depth > max_depth_) {
-          fail("numerical blow-up: overlap " + fmtDouble(geo.depth) + " m between domino " +
-               std::to_string(i + 1) + " and the floor exceeds the bound " +
-               fmtDouble(max_depth_) + " m (max_overlap_ratio times the smallest half length)");
-          return false;
-        }
-        const ContactForce cf = applyContact(-1, b, geo, fs.law, fs.delta_t);
-        ++contacts;
-        if (!fs.active) {
-          fs.active = true;
-          fs.begin_time = t;
-          fs.peak_fn = 0.0;
-          if (floor_events_) {
-            ContactEvent e = makeEvent(-1, b, ContactEventKind::kBegin, geo);
-            e.normal_force = cf.fn;
-            e.tangential_force = cf.ft;
-            e.normal_speed = -cf.vn;
-            events_.push_back(e);
-          }
-        }
-        fs.peak_fn = std::max(fs.peak_fn, cf.fn);
-        fs.last_ft = cf.ft;
-      } else if (fs.active) {
-        fs.active = false;
-        fs.delta_t.setZero();
-        if (floor_events_) {
-          ContactEvent e = makeEvent(-1, b, ContactEventKind::kEnd, geo);
-          e.normal_force = fs.peak_fn;
-          e.tangential_force = fs.last_ft;
-          e.duration = t - fs.begin_time;
-          events_.push_back(e);
-        }
-      }
-    }
-  }
-
-  stats_.awake = awake_count;
-  stats_.contacts = contacts;
-  return true;
-}
-
 bool World::step() {
   if (status_ != WorldStatus::kRunning) return false;
-  const double dt = cfg_.solver.dt;
-  const std::size_t n = bodyCount();
-  const std::uint8_t* awake = st_.awake.data();
-
-  // forces at the current state (contacts, events, measurements)
-  if (!evaluate()) return false;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!awake[i]) continue;
-    x_prev_[i] = st_.x[i];
-    q_prev_[i] = st_.q[i];
-    v_prev_[i] = st_.v[i];
-    w_prev_[i] = st_.w[i];
-  }
-
-  // integrate; bodies that start (t = 0, woken, pushed) take a Heun step under AB3
-  bool fresh = false;
-  if (cfg_.solver.integrator == IntegratorType::kAB3)
-    for (std::size_t i = 0; i < n; ++i) fresh |= awake[i] && hist_[i] == 0;
-  if (fresh) {
-    if (!heunStart()) return false;
-  } else {
-    for (std::size_t i = 0; i < n; ++i)
-      if (awake[i]) integrate(static_cast<int>(i));
-  }
-
-  // blow-up: keep the last good state
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!awake[i]) continue;
-    if (!st_.x[i].allFinite() || !st_.v[i].allFinite() || !st_.w[i].allFinite() ||
-        !st_.q[i].coeffs().allFinite()) {
-      restoreState();
-      fail("numerical blow-up: domino " + std::to_string(i + 1) +
-           " got a non-finite state at t = " + fmtDouble(st_.time) +
-           " s; the state of the last good step is kept");
-      return false;
-    }
-  }
-
+  // poses of the awake bodies
+  updatePoses();
+  // broad phase: refresh the boxes of the bodies that moved; make and drop contacts
+  updatePairs(true);
+  // narrow phase, wake-ups, forces, contact state, events and wave metrics
+  if (!collide(Pass::kStep)) return false;
+  savePrevious();
+  // integration (under AB3 a body without a history starts with a Heun step)
+  if (!integrate()) return false;
+  // blow-up: a non-finite state restores the last good step
+  if (!checkFinite()) return false;
   stats_.body_steps += stats_.awake;
-  if (cfg_.solver.sleep) updateSleep();
+  // sleeping: bodies still for sleep_time with all they touch leave the awake set
+  if (m_.cfg.solver.sleep) updateSleep(m_, st_, hist_, pairs_, awake_, sleep_);
+  // the shared settling of the bodies that started at rest
+  if (!rest_.empty()) advanceRestGroups();
   ++st_.steps;
-  st_.time = static_cast<double>(st_.steps) * dt;
-  return true;
-}
-
-void World::restoreState() {
-  for (std::size_t k = 0; k < bodyCount(); ++k) {
-    if (!st_.awake[k]) continue;
-    st_.x[k] = x_prev_[k];
-    st_.q[k] = q_prev_[k];
-    st_.v[k] = v_prev_[k];
-    st_.w[k] = w_prev_[k];
-  }
-}
-
-World::Derivs World::derivs(int i) const {
-  Derivs d;
-  const Vec3& w = st_.w[i];
-  d.a = f_[i] * inv_mass_[i];
-  const Vec3 tb = R_[i].transpose() * tau_[i];
-  d.al = (tb - w.cross(inertia_[i].cwiseProduct(w))).cwiseProduct(inv_inertia_[i]);
-  d.qd = 0.5 * quatTimesPure(st_.q[i], w);
-  d.v = st_.v[i];
-  return d;
-}
-
-bool World::heunStart() {
-  // A multistep method needs a history; a body without one takes a Heun (RK2) step, whose
-  // local error O(dt^3) keeps AB3 third order: predict by Euler, evaluate the forces there,
-  // correct with the mean slope. Bodies with a history take their AB step as usual, and the
-  // prediction sees them where they will be.
-  const double dt = cfg_.solver.dt;
-  const std::size_t n = bodyCount();
-  pairs_saved_ = pairs_;
-  floor_saved_ = floor_;
-  const std::size_t events_saved = events_.size();
-  metrics_saved_ = metrics_;
-  const WorldStats stats_saved = stats_;
-  awake_saved_ = st_.awake;
-  hist_saved_ = hist_;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!st_.awake[i]) continue;
-    if (hist_[i] > 0) {
-      integrate(static_cast<int>(i));
-      continue;
-    }
-    d0_[i] = derivs(static_cast<int>(i));
-    st_.x[i] += dt * d0_[i].v;
-    st_.v[i] += dt * d0_[i].a;
-    st_.w[i] += dt * d0_[i].al;
-    st_.q[i] = toQuat(toVec4(st_.q[i]) + dt * d0_[i].qd);
-  }
-  const bool ok = evaluate();
-  // forget the prediction's contacts, events and wake-ups
-  pairs_ = pairs_saved_;
-  floor_ = floor_saved_;
-  events_.resize(events_saved);
-  metrics_ = metrics_saved_;
-  stats_ = stats_saved;
-  for (std::size_t i = 0; i < n; ++i)
-    if (!awake_saved_[i] && st_.awake[i]) st_.awake[i] = 0;
-  if (!ok) {
-    restoreState();
-    return false;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!st_.awake[i] || hist_saved_[i] > 0) continue;
-    const Derivs d1 = derivs(static_cast<int>(i));
-    const Derivs& d0 = d0_[i];
-    st_.x[i] = x_prev_[i] + 0.5 * dt * (d0.v + d1.v);
-    st_.v[i] = v_prev_[i] + 0.5 * dt * (d0.a + d1.a);
-    st_.w[i] = w_prev_[i] + 0.5 * dt * (d0.al + d1.al);
-    st_.q[i] = toQuat(toVec4(q_prev_[i]) + 0.5 * dt * (d0.qd + d1.qd));
-    // the slopes at the start become the AB history
-    v_hist_[0][i] = d0.v;
-    a_hist_[0][i] = d0.a;
-    al_hist_[0][i] = d0.al;
-    qd_hist_[0][i] = d0.qd;
-    hist_[i] = 1;
-  }
+  st_.time = static_cast<double>(st_.steps) * m_.cfg.solver.dt;
+  stats_.cached_pairs = pairs_.size();
   return true;
 }
 
@@ -485,149 +140,325 @@ std::uint64_t World::step(std::uint64_t n) {
   return k;
 }
 
-void World::integrate(int i) {
-  const double dt = cfg_.solver.dt;
-  Vec3& x = st_.x[i];
-  Vec3& v = st_.v[i];
-  Vec3& w = st_.w[i];
-  Quat& q = st_.q[i];
-  // accelerations: translation in world, rotation from Euler's equations in body axes
-  const Derivs d = derivs(i);
-  const Vec3& a = d.a;
-  const Vec3& al = d.al;
+// ---------------------------------------------------------------------------------------
+// poses and broad phase
 
-  switch (cfg_.solver.integrator) {
-    case IntegratorType::kAB3: {
-      const Vec4& qd = d.qd;
-      const Vec4 qc = toVec4(q);
-      const int h = hist_[i];
-      Vec3 dx, dv, dw;
-      Vec4 dq;
-      if (h == 0) {
-        // not reached: step() gives bodies without a history a Heun step (heunStart)
-        dx = dt * v;
-        dv = dt * a;
-        dw = dt * al;
-        dq = dt * qd;
-      } else if (h == 1) {
-        // second step: two-step Adams-Bashforth
-        dx = dt * (1.5 * v - 0.5 * v_hist_[0][i]);
-        dv = dt * (1.5 * a - 0.5 * a_hist_[0][i]);
-        dw = dt * (1.5 * al - 0.5 * al_hist_[0][i]);
-        dq = dt * (1.5 * qd - 0.5 * qd_hist_[0][i]);
-      } else {
-        // third-order Adams-Bashforth: y+ = y + dt (23 f0 - 16 f1 + 5 f2) / 12
-        constexpr double c0 = 23.0 / 12.0, c1 = -16.0 / 12.0, c2 = 5.0 / 12.0;
-        dx = dt * (c0 * v + c1 * v_hist_[0][i] + c2 * v_hist_[1][i]);
-        dv = dt * (c0 * a + c1 * a_hist_[0][i] + c2 * a_hist_[1][i]);
-        dw = dt * (c0 * al + c1 * al_hist_[0][i] + c2 * al_hist_[1][i]);
-        dq = dt * (c0 * qd + c1 * qd_hist_[0][i] + c2 * qd_hist_[1][i]);
+void World::updatePoses() {
+  for (const int i : awake_.sorted()) bw_.R[i] = st_.q[i].toRotationMatrix();
+}
+
+void World::updatePairs(bool drop) {
+  const std::vector<int>& awake = awake_.sorted();
+  for (const int i : awake) {
+    const Aabb tight = orientedBoxBounds(m_.box_half[m_.shape[i]], Pose{st_.x[i], bw_.R[i]}, kBoxSlack);
+    if (broad_.fatBox(i).contains(tight)) continue;
+    broad_.setFatBox(i, tight.grown(m_.fat_margin));
+    ++stats_.box_refreshes;
+    broad_.query(i, [&](int j) {
+      if (pairs_.find(i, j) >= 0) return;
+      pairs_.create(i, j);
+      ++stats_.pairs_created;
+    });
+  }
+  if (!drop) return;
+  // contacts of awake bodies whose boxes no longer overlap (each pair once)
+  std::vector<int>& gone = drop_;
+  gone.clear();
+  for (const int i : awake)
+    for (int k = pairs_.first(i); k >= 0; k = pairs_.next(k, i)) {
+      const PairLink& l = pairs_.link(k);
+      const int j = l.a == i ? l.b : l.a;
+      if (st_.awake[j] && j < i) continue;
+      if (!broad_.fatBox(i).overlaps(broad_.fatBox(j))) gone.push_back(k);
+    }
+  for (const int k : gone) {
+    ContactState& s = pairs_.at(k).state;
+    const PairLink l = pairs_.link(k);
+    if (s.active) {
+      // moved apart by more than the broad-phase margin in one step
+      advanceContact(s, false, st_.time);
+      events_.push_back(contactEvent(l.a, l.b, Transition::kEnded, s, st_.time));
+      --active_;
+    }
+    pairs_.destroy(k);
+    ++stats_.pairs_dropped;
+  }
+  gone.clear();
+}
+
+// ---------------------------------------------------------------------------------------
+// narrow phase, wake-ups, forces, contact state
+
+void World::gatherContacts(int body, Pass pass) {
+  for (int k = pairs_.first(body); k >= 0; k = pairs_.next(k, body)) {
+    PairContact& c = pairs_.at(k);
+    if (c.gathered == eval_id_) continue;
+    c.gathered = eval_id_;
+    touched_.push_back(k);
+    // a resting body that an awake body reaches joins the simulation (with the state of
+    // its group's representative, see world_rest.cpp); the prediction of a Heun step
+    // leaves it resting
+    const PairLink& l = pairs_.link(k);
+    const int j = l.a == body ? l.b : l.a;
+    if (pass == Pass::kStep && !rest_.empty() && rest_of_[j] >= 0) materialize(j);
+  }
+}
+
+void World::solveTouched(std::size_t from) {
+  for (std::size_t n = from; n < touched_.size(); ++n) {
+    const int k = touched_[n];
+    if (predicting_) undo_.pairs.emplace_back(k, pairs_.at(k));
+    const PairLink& l = pairs_.link(k);
+    solvePair(m_, l.a, l.b, st_, bw_, eval_id_, pairs_.at(k), stats_);
+  }
+}
+
+void World::wakeBody(int k, Pass pass) {
+  if (pass == Pass::kStep && !rest_.empty() && rest_of_[k] >= 0) {
+    materialize(k);
+    if (st_.awake[k]) return;
+  }
+  // the history of a body at rest is all zeros (set when it fell asleep) and stays valid
+  awake_.add(k, st_);
+  sleep_.still_time[k] = 0.0;
+  if (predicting_) undo_.woken.push_back(k);
+}
+
+bool World::collide(Pass pass) {
+  const SolverSpec& sol = m_.cfg.solver;
+  const double dt = sol.dt;
+  const double t = st_.time;
+  ++eval_id_;
+
+  // the contacts of the awake bodies (the list of awake bodies grows while resting bodies
+  // next to them join)
+  touched_.clear();
+  for (std::size_t n = 0; n < awake_.size(); ++n) gatherContacts(awake_.list()[n], pass);
+
+  // narrow phase
+  solveTouched(0);
+
+  // wake sleeping bodies that an awake body touches anew, or whose contact with an awake
+  // body has changed by more than wake_overlap since they fell asleep; solve their pairs
+  if (sol.sleep) {
+    bool woke = true;
+    while (woke) {
+      woke = false;
+      const std::size_t bodies = awake_.size(), contacts = touched_.size();
+      for (std::size_t n = 0; n < contacts; ++n) {
+        const int k = touched_[n];
+        const PairLink& l = pairs_.link(k);
+        if (st_.awake[l.a] == st_.awake[l.b]) continue;
+        if (disturbs(pairs_.at(k), sol.wake_overlap)) {
+          wakeBody(st_.awake[l.a] ? l.b : l.a, pass);
+          woke = true;
+        }
       }
-      v_hist_[1][i] = v_hist_[0][i];
-      v_hist_[0][i] = v;
-      a_hist_[1][i] = a_hist_[0][i];
-      a_hist_[0][i] = a;
-      al_hist_[1][i] = al_hist_[0][i];
-      al_hist_[0][i] = al;
-      qd_hist_[1][i] = qd_hist_[0][i];
-      qd_hist_[0][i] = qd;
-      hist_[i] = std::min(h + 1, 2);
-      x += dx;
-      v += dv;
-      w += dw;
-      q = toQuat(qc + dq);
-      break;
-    }
-    case IntegratorType::kVerlet: {
-      // v and w hold the predicted velocities used by the forces; correct them first
-      const Vec3 al0 = hist_[i] ? al_last_[i] : al;
-      const Vec3 a0 = hist_[i] ? a_last_[i] : a;
-      const Vec3 vk = v + 0.5 * dt * (a - a0);
-      const Vec3 wk = w + 0.5 * dt * (al - al0);
-      x += dt * vk + 0.5 * dt * dt * a;
-      q = (q * expMap(dt * (wk + 0.5 * dt * al))).normalized();
-      v = vk + dt * a;
-      w = wk + dt * al;
-      a_last_[i] = a;
-      al_last_[i] = al;
-      hist_[i] = 1;
-      break;
-    }
-    case IntegratorType::kEuler: {
-      v += dt * a;
-      w += dt * al;
-      x += dt * v;
-      q = (q * expMap(dt * w)).normalized();
-      break;
-    }
-  }
-}
-
-void World::updateSleep() {
-  // A body sleeps once it and every awake body it touches have been still for sleep_time.
-  // Unlike whole-island sleeping this lets the fallen rows behind a running wave sleep
-  // while the front moves; a sleeper is woken when a contact with an awake body changes.
-  const std::size_t n = bodyCount();
-  const double vs = cfg_.solver.sleep_speed;
-  const double ts = cfg_.solver.sleep_time;
-  const double dt = cfg_.solver.dt;
-  std::uint8_t* awake = st_.awake.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!awake[i]) continue;
-    // still: slow, or jittering in place. A flat face on a single contact point rocks in a
-    // tiny limit cycle (~1e-5 rad, see doc/contact.md) faster than sleep_speed allows; its
-    // pose stays within 2 um and 1e-4 rad of where the still period began.
-    const bool slow = st_.v[i].norm() < vs && st_.w[i].norm() * radius_[i] < vs;
-    const bool in_place = still_time_[i] > 0.0 && (st_.x[i] - anchor_x_[i]).norm() < 2e-6 &&
-                          st_.q[i].angularDistance(anchor_q_[i]) < 1e-4;
-    if (slow || in_place) {
-      if (still_time_[i] == 0.0) {
-        anchor_x_[i] = st_.x[i];
-        anchor_q_[i] = st_.q[i];
+      if (woke) {
+        for (std::size_t n = bodies; n < awake_.size(); ++n) gatherContacts(awake_.list()[n], pass);
+        solveTouched(contacts);
       }
-      still_time_[i] += dt;
-    } else {
-      still_time_[i] = 0.0;
     }
-    sleep_cand_[i] = still_time_[i] >= ts;
   }
-  for (const PairSlot& s : pairs_) {
-    if (!s.active || !awake[s.a] || !awake[s.b]) continue;
-    if (still_time_[s.b] < ts) sleep_cand_[s.a] = 0;
-    if (still_time_[s.a] < ts) sleep_cand_[s.b] = 0;
+  std::sort(touched_.begin(), touched_.end(),
+            [this](int x, int y) { return pairs_.key(x) < pairs_.key(y); });
+  const std::vector<int>& awake = awake_.sorted();
+  stats_.awake = static_cast<int>(awake.size());
+
+  // the floor contacts to evaluate: the awake bodies', and at the very first step also
+  // those of the resting bodies (their contacts begin then, as every body's does)
+  const bool all_floor = st_.steps == 0 && pass == Pass::kStep && !rest_.empty();
+  auto forEachFloor = [&](auto&& f) {
+    if (!m_.floor) return true;
+    if (all_floor) {
+      for (std::size_t i = 0; i < bodyCount(); ++i)
+        if (st_.awake[i] || rest_of_[i] >= 0)
+          if (!f(static_cast<int>(i))) return false;
+      return true;
+    }
+    for (const int i : awake)
+      if (!f(i)) return false;
+    return true;
+  };
+
+  // forces: gravity, then Eqs. (1)-(2) at every touching contact (pairs by body pair, then
+  // the floor); an overlap beyond the bound is a numerical blow-up
+  for (const int i : awake) applyGravity(m_, i, bw_);
+  for (const int k : touched_) {
+    PairContact& c = pairs_.at(k);
+    if (!c.near) continue;
+    const PairLink& l = pairs_.link(k);
+    const ContactGeom& g = c.state.geom;
+    if (!std::isfinite(g.depth)) {
+      fail("numerical blow-up: contact solve between " + domino(l.a) + " and " + domino(l.b) +
+           " returned a non-finite overlap");
+      return false;
+    }
+    if (g.depth <= 0.0) continue;
+    if (g.depth > m_.max_depth) {
+      fail("numerical blow-up: overlap " + fmtDouble(g.depth) + " m between " + domino(l.a) +
+           " and " + domino(l.b) + " exceeds the bound " + fmtDouble(m_.max_depth) +
+           " m (max_overlap_ratio times the smallest half length)");
+      return false;
+    }
+    c.state.force = applyContactForce(m_.lawOf(l.a, l.b), l.a, l.b, g, dt, c.state.delta_t, st_, bw_);
   }
-  bool any = false;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!awake[i] || !sleep_cand_[i]) continue;
-    awake[i] = 0;
-    restHistory(static_cast<int>(i));
-    any = true;
+  const bool floor_ok = forEachFloor([&](int i) {
+    ContactState& fs = floor_[i];
+    if (predicting_) undo_.floor.emplace_back(i, fs);
+    fs.geom = floorGeometry(m_, i, st_, bw_);
+    if (fs.geom.depth <= 0.0) return true;
+    if (fs.geom.depth > m_.max_depth) {
+      fail("numerical blow-up: overlap " + fmtDouble(fs.geom.depth) + " m between " + domino(i) +
+           " and the floor exceeds the bound " + fmtDouble(m_.max_depth) +
+           " m (max_overlap_ratio times the smallest half length)");
+      return false;
+    }
+    fs.force = applyContactForce(m_.floorLawOf(i), -1, i, fs.geom, dt, fs.delta_t, st_, bw_);
+    return true;
+  });
+  if (!floor_ok) return false;
+
+  // contact state: begin and end events, and the wave's first contacts
+  for (const int k : touched_) {
+    PairContact& c = pairs_.at(k);
+    const PairLink& l = pairs_.link(k);
+    const bool touching = c.near && c.state.geom.depth > 0.0;
+    const Transition tr = advanceContact(c.state, touching, t);
+    if (tr != Transition::kNone) {
+      events_.push_back(contactEvent(l.a, l.b, tr, c.state, t));
+      active_ += tr == Transition::kBegan ? 1 : -1;
+    }
+    if (tr == Transition::kBegan &&
+        recordFirstContact(metrics_, l.a, l.b, t, dt, c.state.geom.depth, c.state.geom.point,
+                           c.state.force.vn, c.have_last_depth, c.last_depth) &&
+        predicting_)
+      undo_.metric_pairs.push_back(l.a);
+    c.have_last_depth = c.near;
+    c.last_depth = c.near ? c.state.geom.depth : 0.0;
   }
-  if (!any) return;
-  // remember each sleeping contact's overlap, to notice when an awake partner disturbs it
-  for (PairSlot& s : pairs_)
-    if (s.active && (sleep_cand_[s.a] || sleep_cand_[s.b])) s.sleep_depth = s.last_depth;
-  for (std::size_t i = 0; i < n; ++i) sleep_cand_[i] = 0;
+  forEachFloor([&](int i) {
+    ContactState& fs = floor_[i];
+    const Transition tr = advanceContact(fs, fs.geom.depth > 0.0, t);
+    if (tr != Transition::kNone) {
+      if (floor_events_) events_.push_back(contactEvent(-1, i, tr, fs, t));
+      active_ += tr == Transition::kBegan ? 1 : -1;
+    }
+    return true;
+  });
+  stats_.contacts = active_;
+  return true;
 }
 
-void World::restHistory(int i) {
-  // at rest: no velocity, and a derivative history of zeros, so that waking up continues
-  // the multistep method exactly as if the body had been integrated all along
-  st_.v[i].setZero();
-  st_.w[i].setZero();
-  for (int k = 0; k < 2; ++k) {
-    a_hist_[k][i].setZero();
-    v_hist_[k][i].setZero();
-    al_hist_[k][i].setZero();
-    qd_hist_[k][i].setZero();
+// ---------------------------------------------------------------------------------------
+// integration
+
+void World::savePrevious() {
+  const std::vector<int>& awake = awake_.list();
+  prev_.resize(awake.size());
+  for (std::size_t n = 0; n < awake.size(); ++n) {
+    const int i = awake[n];
+    prev_[n] = {st_.x[i], st_.v[i], st_.w[i], st_.q[i]};
   }
-  a_last_[i].setZero();
-  al_last_[i].setZero();
-  hist_[i] = 2;
 }
+
+void World::restoreState() {
+  const std::vector<int>& awake = awake_.list();
+  for (std::size_t n = 0; n < awake.size(); ++n) {
+    const int i = awake[n];
+    st_.x[i] = prev_[n].x;
+    st_.q[i] = prev_[n].q;
+    st_.v[i] = prev_[n].v;
+    st_.w[i] = prev_[n].w;
+  }
+}
+
+bool World::integrate() {
+  const std::vector<int>& awake = awake_.list();
+  if (m_.cfg.solver.integrator == IntegratorType::kAB3)
+    for (const int i : awake)
+      if (hist_.count[i] == 0) return heunStart();
+  for (const int i : awake) integrateBody(m_, i, derivs(m_, i, st_, bw_), st_, hist_);
+  return true;
+}
+
+bool World::heunStart() {
+  // A multistep method needs a history; a body without one takes a Heun (RK2) step, whose
+  // local error O(dt^3) keeps AB3 third order: predict by Euler, evaluate the forces there,
+  // correct with the mean slope. Bodies with a history take their AB step as usual, and the
+  // prediction sees them where they will be.
+  fresh_.clear();
+  fresh_prev_.clear();
+  d0_.clear();
+  const std::vector<int>& awake = awake_.list();
+  for (std::size_t n = 0; n < awake.size(); ++n) {
+    const int i = awake[n];
+    if (hist_.count[i] > 0) {
+      integrateBody(m_, i, derivs(m_, i, st_, bw_), st_, hist_);
+      continue;
+    }
+    fresh_.push_back(i);
+    fresh_prev_.push_back(n);
+    d0_.push_back(derivs(m_, i, st_, bw_));
+    heunPredict(m_, i, d0_.back(), st_);
+  }
+
+  // forces at the prediction; everything it changes in contacts, events, metrics and
+  // the awake set is undone (contacts the broad phase made for it stay, untouched)
+  undo_.pairs.clear();
+  undo_.floor.clear();
+  undo_.metric_pairs.clear();
+  undo_.woken.clear();
+  undo_.front = metrics_.front;
+  undo_.events = events_.size();
+  undo_.active = active_;
+  undo_.stats = stats_;
+  predicting_ = true;
+  updatePoses();
+  updatePairs(false);
+  const bool ok = collide(Pass::kPredict);
+  predicting_ = false;
+  for (auto it = undo_.pairs.rbegin(); it != undo_.pairs.rend(); ++it) pairs_.at(it->first) = it->second;
+  for (auto it = undo_.floor.rbegin(); it != undo_.floor.rend(); ++it) floor_[it->first] = it->second;
+  for (const int a : undo_.metric_pairs)
+    metrics_.contact_times[a] = metrics_.contact_heights[a] = metrics_.contact_speeds[a] = kNoValue;
+  metrics_.front = undo_.front;
+  events_.resize(undo_.events);
+  active_ = undo_.active;
+  stats_ = undo_.stats;
+  for (const int k : undo_.woken) st_.awake[k] = 0;
+  if (!undo_.woken.empty()) awake_.compact(st_);
+  undo_.woken.clear();
+  if (!ok) {
+    restoreState();
+    return false;
+  }
+  for (std::size_t n = 0; n < fresh_.size(); ++n) {
+    const int i = fresh_[n];
+    heunCorrect(m_, i, prev_[fresh_prev_[n]], d0_[n], derivs(m_, i, st_, bw_), st_, hist_);
+  }
+  return true;
+}
+
+bool World::checkFinite() {
+  for (const int i : awake_.list()) {
+    if (st_.x[i].allFinite() && st_.v[i].allFinite() && st_.w[i].allFinite() &&
+        st_.q[i].coeffs().allFinite())
+      continue;
+    restoreState();
+    fail("numerical blow-up: " + domino(i) + " got a non-finite state at t = " +
+         fmtDouble(st_.time) + " s; the state of the last good step is kept");
+    return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------
+// user actions and read-outs
 
 void World::push(std::size_t i, double omega) {
-  const auto vw = edgeRotationVelocity(scene_.shapes[shape_[i]], st_.x[i], st_.q[i], omega);
+  if (i < bodyCount() && !rest_.empty() && rest_of_[i] >= 0) materialize(static_cast<int>(i));
+  const auto vw = edgeRotationVelocity(m_.shapes[m_.shape[i]], st_.x[i], st_.q[i], omega);
   setBodyState(i, st_.x[i], st_.q[i], vw.first, vw.second);
 }
 
@@ -637,23 +468,39 @@ void World::setBodyState(std::size_t i, const Vec3& x, const Quat& q, const Vec3
   if (!x.allFinite() || !q.coeffs().allFinite() || !v.allFinite() || !w_world.allFinite() ||
       q.norm() < 1e-6)
     throw std::invalid_argument("setBodyState: non-finite position, orientation or velocity");
-  if (!st_.awake[i]) wake(static_cast<int>(i));
-  st_.x[i] = x;
-  st_.q[i] = q.normalized();
-  R_[i] = st_.q[i].toRotationMatrix();
-  st_.v[i] = v;
-  st_.w[i] = R_[i].transpose() * w_world;
-  still_time_[i] = 0.0;
-  resetHistory(static_cast<int>(i));
+  const int b = static_cast<int>(i);
+  if (!rest_.empty() && rest_of_[b] >= 0) materialize(b);
+  if (!st_.awake[b]) wakeBody(b, Pass::kStep);
+  awake_.sorted();
+  st_.x[b] = x;
+  st_.q[b] = q.normalized();
+  bw_.R[b] = st_.q[b].toRotationMatrix();
+  st_.v[b] = v;
+  st_.w[b] = bw_.R[b].transpose() * w_world;
+  sleep_.still_time[b] = 0.0;
+  hist_.forget(b);
 }
 
 void World::currentContacts(std::vector<ContactInfo>& out) const {
   out.clear();
-  for (const PairSlot& s : pairs_)
-    if (s.active)
-      out.push_back({static_cast<std::uint32_t>(s.a + 1), static_cast<std::uint32_t>(s.b + 1), s.geom});
+  std::vector<int> ks;
+  for (const int k : pairs_.all())
+    if (pairs_.at(k).state.active) ks.push_back(k);
+  std::sort(ks.begin(), ks.end(), [this](int x, int y) { return pairs_.key(x) < pairs_.key(y); });
+  for (const int k : ks) {
+    const PairLink& l = pairs_.link(k);
+    out.push_back({static_cast<std::uint32_t>(l.a + 1), static_cast<std::uint32_t>(l.b + 1),
+                   pairs_.at(k).state.geom});
+  }
   for (std::size_t i = 0; i < floor_.size(); ++i)
     if (floor_[i].active) out.push_back({0u, static_cast<std::uint32_t>(i + 1), floor_[i].geom});
+}
+
+std::vector<std::pair<int, int>> World::cachedPairs() const {
+  std::vector<std::pair<int, int>> out;
+  for (const int k : pairs_.all()) out.emplace_back(pairs_.link(k).a, pairs_.link(k).b);
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 double World::tilt(std::size_t i) const {
@@ -663,17 +510,21 @@ double World::tilt(std::size_t i) const {
 }
 
 double World::kineticEnergy() const {
+  // a body at rest has exactly zero velocities, so the sum over the awake bodies (in
+  // ascending order) is the sum over all of them, bit for bit
   double e = 0.0;
-  for (std::size_t i = 0; i < bodyCount(); ++i)
-    e += 0.5 * st_.v[i].squaredNorm() / inv_mass_[i] +
-         0.5 * st_.w[i].dot(inertia_[i].cwiseProduct(st_.w[i]));
+  for (const int i : awake_.list()) {
+    const int s = m_.shape[i];
+    e += 0.5 * st_.v[i].squaredNorm() / m_.inv_mass[s] +
+         0.5 * st_.w[i].dot(m_.inertia[s].cwiseProduct(st_.w[i]));
+  }
   return e;
 }
 
 double World::potentialEnergy() const {
   double e = 0.0;
   for (std::size_t i = 0; i < bodyCount(); ++i)
-    e += cfg_.solver.gravity * st_.x[i].z() / inv_mass_[i];
+    e += m_.cfg.solver.gravity * st_.x[i].z() / m_.invMass(static_cast<int>(i));
   return e;
 }
 

@@ -82,12 +82,18 @@ struct SolverSpec {
   /// numerical blow-up bound: an overlap deeper than this fraction of the smallest
   /// half length stops the run with an error; (0, 1]
   double max_overlap_ratio = 0.5;
+  double box_margin = 2e-4;         ///< (m) narrow-phase box margin, at most box_margin_ratio L
+  double box_margin_ratio = 0.05;   ///< (-)
+  double broadphase_margin = 1e-3;  ///< (m) broad-phase boxes are this much larger
+  double still_drift = 2e-6;        ///< (m) jitter in place counts as still
+  double still_angle = 1e-4;        ///< (rad)
 };
 
 /// Run control for batch runs (domino_run) and recording.
 struct RunSpec {
   double t_end = 1.5;       ///< simulated time of a batch run (s); (0, 1000]
   double sample_dt = 1e-3;  ///< interval of the tilt time series (s); 0 = no series; [0, 10]
+  int tilt_dense_max_count = 1000;  ///< dense tilt matrix in the JSON up to this count
 };
 
 struct SimConfig {

@@ -2,8 +2,11 @@
 // per domino and its intrinsic (asymptotic) value, and the tilt of each domino.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <vector>
+
+#include "domino_sim/core/superquadric.h"
 
 namespace domino_sim {
 namespace core {
@@ -22,6 +25,13 @@ struct WaveMetrics {
   int front = 0;  ///< highest 1-based domino index that has been hit (1 before any contact)
 };
 
+/// Record the first contact of dominoes a and a+1 (0-based a, b = a + 1) at time t when it
+/// is the first: the onset time is interpolated to where the overlap crossed zero, from the
+/// overlap `last_depth` one step dt earlier (when have_last and it was <= 0). Returns true
+/// when it recorded (the pair was not yet hit). Other pairs are ignored.
+bool recordFirstContact(WaveMetrics& m, int a, int b, double t, double dt, double depth,
+                        const Vec3& point, double vn, bool have_last, double last_depth);
+
 /// Wave speeds from first-contact times: V_i = 2 pitch / (t_(i+1) - t_(i-1)) for the
 /// 1-based pair index i = 2..N-2 (the paper times the wave over two spacings; the front
 /// advances one pitch lambda + T per domino). Result has the size of contact_times,
@@ -31,6 +41,61 @@ std::vector<double> waveSpeeds(const std::vector<double>& contact_times, double 
 /// Mean of speeds over 1-based dominoes first..N-2 (N = speeds.size() + 1); NaN when that
 /// range is empty or any speed in it is missing. The paper's default is first = 15.
 double intrinsicSpeed(const std::vector<double>& speeds, int first = 15);
+
+/// The tilt of every domino from the vertical, sampled every `every` steps, stored only for
+/// the dominoes that moved: at each sample, those that were awake at any step since the last
+/// sample (a sleeping body does not move, so its tilt holds until its next stored sample).
+/// Memory and time per sample follow the awake set, not the count.
+class TiltSeries {
+ public:
+  /// Start at sample 0: every domino's tilt (deg) now; awake: the bodies awake now.
+  void start(double t, const std::vector<float>& deg, const std::vector<int>& awake);
+  /// After each step: the bodies that are awake now.
+  void noteAwake(const std::vector<int>& awake);
+  /// Take sample k = size(): the tilt (deg) of every noted domino, from tilt_deg(i).
+  template <class F>
+  void sample(double t, const std::vector<int>& awake_now, F&& tilt_deg);
+
+  std::size_t size() const { return t_.size(); }
+  const std::vector<double>& times() const { return t_; }
+  /// Domino i's stored samples: sample indices (ascending, the first is 0) and tilts (deg).
+  const std::vector<std::uint32_t>& samplesOf(std::size_t i) const { return k_[i]; }
+  const std::vector<float>& valuesOf(std::size_t i) const { return deg_[i]; }
+  std::size_t dominoes() const { return k_.size(); }
+  /// Stored values in all (the cost of the series).
+  std::size_t stored() const { return stored_; }
+  /// The dense row of sample k (the tilt of every domino), O(count * log).
+  std::vector<float> row(std::size_t k) const;
+
+ private:
+  void mark(int i) {
+    if (mark_[i] == round_) return;
+    mark_[i] = round_;
+    noted_.push_back(i);
+  }
+  std::vector<double> t_;
+  std::vector<std::vector<std::uint32_t>> k_;
+  std::vector<std::vector<float>> deg_;
+  std::vector<std::uint32_t> mark_;
+  std::vector<int> noted_;
+  std::uint32_t round_ = 1;
+  std::size_t stored_ = 0;
+};
+
+template <class F>
+void TiltSeries::sample(double t, const std::vector<int>& awake_now, F&& tilt_deg) {
+  const auto k = static_cast<std::uint32_t>(t_.size());
+  t_.push_back(t);
+  for (const int i : noted_) {
+    k_[i].push_back(k);
+    deg_[i].push_back(static_cast<float>(tilt_deg(i)));
+  }
+  stored_ += noted_.size();
+  noted_.clear();
+  ++round_;
+  // the bodies awake now move in the next interval
+  for (const int i : awake_now) mark(i);
+}
 
 }  // namespace core
 }  // namespace domino_sim

@@ -1,0 +1,57 @@
+// Model: everything a step reads and never writes, built once from a SimConfig and a Scene
+// (after MuJoCo's const mjModel). Shapes, masses and inverse inertias, the contact law of
+// every material pair, the margins of the broad and narrow phase, and the named thresholds.
+// The mutable rest (bodies, contacts, events, metrics) lives in the World's state.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "domino_sim/core/config.h"
+#include "domino_sim/core/force.h"
+#include "domino_sim/core/scene.h"
+#include "domino_sim/core/superquadric.h"
+
+namespace domino_sim {
+namespace core {
+
+struct Model {
+  SimConfig cfg;              ///< the validated configuration the model was built from
+  bool floor = true;          ///< the floor z = 0 (an infinite-mass body) is present
+  double pitch = 0.0;         ///< row pitch of the scene (m), 0 when it is not a row
+
+  // per shape (index = Scene::shapes index)
+  std::vector<ShapeDef> shapes;
+  std::vector<double> inv_mass;     ///< 1 / m (1/kg)
+  std::vector<Vec3> inertia;        ///< principal moments I_xx, I_yy, I_zz (kg m^2)
+  std::vector<Vec3> inv_inertia;    ///< their inverses (1/(kg m^2))
+  std::vector<double> radius;       ///< bounding-sphere radius about the centre (m)
+  std::vector<Vec3> box_half;       ///< half extents of the narrow-phase box: half + box_margin (m)
+  std::vector<PairLaw> floor_law;   ///< Eqs. (1)-(2) for shape-floor contacts (mu_df)
+  std::vector<PairLaw> pair_law;    ///< Eqs. (1)-(2) per shape pair, [a * shapes + b] (mu_dd)
+
+  // per body
+  std::vector<std::int32_t> shape;  ///< shape index of each body
+
+  // margins and thresholds (derived from cfg once)
+  double box_margin = 0.0;   ///< narrow-phase boxes grow by this (m): min(box_margin, ratio L)
+  double fat_margin = 0.0;   ///< broad-phase boxes grow by this beyond the narrow-phase box (m)
+  double cell_size = 0.0;    ///< broad-phase grid cell edge (m)
+  double max_depth = 0.0;    ///< blow-up bound on any overlap (m): max_overlap_ratio L
+  Vec3 gravity = Vec3::Zero();  ///< (m/s^2), along -z
+
+  std::size_t bodyCount() const { return shape.size(); }
+  const Superquadric& shapeOf(int body) const { return shapes[shape[body]].shape; }
+  double invMass(int body) const { return inv_mass[shape[body]]; }
+  const PairLaw& lawOf(int a, int b) const {
+    return pair_law[static_cast<std::size_t>(shape[a]) * shapes.size() + shape[b]];
+  }
+  const PairLaw& floorLawOf(int body) const { return floor_law[shape[body]]; }
+};
+
+/// Build the model of a scene. cfg must be valid (validateConfig); throws
+/// std::invalid_argument for a scene that refers to a missing shape.
+Model buildModel(const SimConfig& cfg, const Scene& scene);
+
+}  // namespace core
+}  // namespace domino_sim

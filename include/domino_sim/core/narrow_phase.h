@@ -1,0 +1,25 @@
+// Narrow phase: the geometry of the contacts the broad phase found, at the current poses.
+// A pair is first tested with its oriented bounding boxes (a miss forgets the warm start,
+// so a pair is solved from scratch when it comes near again); a near pair is solved by the
+// midway-point method of contact.h. A floor contact is the closed-form lowest point.
+#pragma once
+
+#include "domino_sim/core/contact_cache.h"
+#include "domino_sim/core/model.h"
+#include "domino_sim/core/state.h"
+
+namespace domino_sim {
+namespace core {
+
+/// Solve contact c of bodies a and b (a < b) at their current poses; `eval` marks it
+/// solved in this evaluation. Fills c.near, c.hist and (when near) c.state.geom.
+void solvePair(const Model& m, int a, int b, const SimState& st, const BodyWork& bw,
+               std::uint64_t eval, PairContact& c, WorldStats& stats);
+
+/// Geometry of body i with the floor at its current pose.
+inline ContactGeom floorGeometry(const Model& m, int i, const SimState& st, const BodyWork& bw) {
+  return floorContact(m.shapeOf(i), Pose{st.x[i], bw.R[i]});
+}
+
+}  // namespace core
+}  // namespace domino_sim
