@@ -15,6 +15,7 @@
   <!-- DEM core -->
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <build_depend>robin-map-dev</build_depend>
   <build_depend>nlohmann-json-dev</build_depend>
 
   <!-- ROS layer -->

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 PKGS=(
   # toolchain and the DEM core's libraries
-  build-essential cmake libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
+  build-essential cmake libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev robin-map-dev
   libgtest-dev libbenchmark-dev
   # ROS 1 from Debian (ros-core-dev alone lacks rostest, rosbash, tf2 and dynamic_reconfigure)
   ros-core-dev python3-rostest rosbash

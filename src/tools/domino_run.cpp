@@ -95,7 +95,8 @@ int main(int argc, char** argv) {
   }
   if (!quiet) std::cout << tools::summary(r);
   if (json_out.is_open()) {
-    json_out << tools::toJson(r).dump() << "\n";
+    tools::writeJson(json_out, r);
+    json_out << "\n";
     json_out.close();
     if (!json_out) {
       std::cerr << "domino_run: --json: writing '" << json_path << "' failed\n";

@@ -1,5 +1,6 @@
 #include "run_report.h"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -49,21 +50,24 @@ RunResult runRow(const core::SimConfig& cfg) {
   const std::uint64_t sample_every =
       cfg.run.sample_dt > 0.0 ? std::max<std::uint64_t>(1, std::llround(cfg.run.sample_dt / dt)) : 0;
   const std::size_t n = world.bodyCount();
-  auto sample = [&]() {
-    r.tilt_t.push_back(world.state().time);
-    std::vector<float> row(n);
-    for (std::size_t i = 0; i < n; ++i) row[i] = static_cast<float>(world.tilt(i) * 180.0 / M_PI);
-    r.tilt_deg.push_back(std::move(row));
-  };
+  auto tilt_deg = [&world](int i) { return world.tilt(i) * 180.0 / M_PI; };
 
   const auto w0 = std::chrono::steady_clock::now();
   const double c0 = cpuSeconds();
-  if (sample_every) sample();
+  if (sample_every) {
+    std::vector<float> all(n);
+    for (std::size_t i = 0; i < n; ++i) all[i] = static_cast<float>(tilt_deg(static_cast<int>(i)));
+    r.tilt.start(world.time(), all, world.awakeBodies());
+  }
   for (std::uint64_t k = 0; k < steps; ++k) {
     if (!world.step()) break;
     r.contact_events += world.events().size();
     world.clearEvents();
-    if (sample_every && world.state().steps % sample_every == 0) sample();
+    if (!sample_every) continue;
+    if (world.state().steps % sample_every == 0)
+      r.tilt.sample(world.time(), world.awakeBodies(), tilt_deg);
+    else
+      r.tilt.noteAwake(world.awakeBodies());
   }
   r.cpu_s = cpuSeconds() - c0;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
@@ -118,11 +122,68 @@ nlohmann::json toJson(const RunResult& r) {
                  {"fallbacks", r.stats.fallbacks},
                  {"newton_iterations", r.stats.newton_iterations},
                  {"body_steps", r.stats.body_steps}};
-  nlohmann::json tilt;
-  tilt["t"] = r.tilt_t;
-  tilt["deg"] = r.tilt_deg;
-  j["tilt"] = tilt;
   return j;
+}
+
+namespace {
+
+// shortest text that reads back to the same number
+template <class T>
+void writeNumber(std::ostream& out, T v) {
+  if (!std::isfinite(v)) {
+    out << "null";
+    return;
+  }
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out.write(buf, res.ptr - buf);
+}
+
+template <class T>
+void writeArray(std::ostream& out, const std::vector<T>& v) {
+  out << '[';
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) out << ',';
+    writeNumber(out, v[i]);
+  }
+  out << ']';
+}
+
+}  // namespace
+
+bool writeJson(std::ostream& out, const RunResult& r) {
+  std::string head = toJson(r).dump();
+  head.pop_back();  // the closing brace: "tilt" follows
+  out << head << (head.size() > 1 ? "," : "") << "\"tilt\":{";
+  // every sample time; the samples of a domino are stored only while it moves
+  const core::TiltSeries& ts = r.tilt;
+  out << "\"t\":";
+  writeArray(out, ts.times());
+  out << ",\"stored\":\"awake\"";
+  out << ",\"stored_values\":" << ts.stored();
+  out << ",\"series\":[";
+  for (std::size_t i = 0; i < ts.dominoes(); ++i) {
+    out << (i ? ",{" : "{") << "\"k\":";
+    writeArray(out, ts.samplesOf(i));
+    out << ",\"deg\":";
+    writeArray(out, ts.valuesOf(i));
+    out << '}';
+  }
+  out << ']';
+  // the dense matrix, one row per sample, for scenes small enough to want it
+  const bool dense = ts.dominoes() > 0 &&
+                     static_cast<long long>(ts.dominoes()) <= r.cfg.run.tilt_dense_max_count;
+  out << ",\"dense\":" << (dense ? "true" : "false");
+  if (dense) {
+    out << ",\"deg\":[";
+    for (std::size_t k = 0; k < ts.size(); ++k) {
+      if (k) out << ',';
+      writeArray(out, ts.row(k));
+    }
+    out << ']';
+  }
+  out << "}}";
+  return static_cast<bool>(out);
 }
 
 std::string summary(const RunResult& r) {

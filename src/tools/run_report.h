@@ -3,6 +3,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -25,15 +26,18 @@ struct RunResult {
   std::string error;
   core::WorldStats stats;
   std::uint64_t contact_events = 0;
-  // tilt series: times and one row of tilts (deg) per sample
-  std::vector<double> tilt_t;
-  std::vector<std::vector<float>> tilt_deg;
+  /// tilt of every domino every sample_dt, stored only while a domino moves
+  core::TiltSeries tilt;
 };
 
 /// Run cfg.run.t_end of the paper row built from cfg.
 RunResult runRow(const core::SimConfig& cfg);
 
+/// The report as JSON, without the tilt series (small whatever the count).
 nlohmann::json toJson(const RunResult& r);
+/// Write the whole report as one JSON object: toJson(r) plus "tilt", streamed so that a
+/// long series needs no second copy in memory. Returns false if the stream failed.
+bool writeJson(std::ostream& out, const RunResult& r);
 std::string summary(const RunResult& r);
 
 }  // namespace tools
