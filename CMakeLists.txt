@@ -38,6 +38,7 @@ add_library(domino_sim_core
   src/core/force.cpp
   src/core/mesh.cpp
   src/core/metrics.cpp
+  src/core/param_table.cpp
   src/core/params.cpp
   src/core/scene.cpp
   src/core/superquadric.cpp
@@ -51,7 +52,7 @@ if(DOMINO_SIM_NATIVE)
 endif()
 
 # batch tool: one scene without ROS, as fast as the machine allows
-add_executable(domino_run src/tools/domino_run.cpp src/tools/run_report.cpp)
+add_executable(domino_run src/tools/domino_run.cpp src/tools/run_report.cpp src/tools/param_list.cpp)
 target_include_directories(domino_run PRIVATE src/tools)
 target_link_libraries(domino_run domino_sim_core nlohmann_json::nlohmann_json)
 target_compile_definitions(domino_run PRIVATE
@@ -91,7 +92,7 @@ endif()
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   # core tests: plain gtest, no ROS master
-  foreach(t superquadric contact force world params metrics scene mesh alloc golden)
+  foreach(t superquadric contact force world param_table params metrics scene mesh alloc golden)
     catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp test/core/sim_test_context.cpp)
     target_include_directories(test_core_${t} PRIVATE test/core)
     target_link_libraries(test_core_${t} domino_sim_core ${GTEST_MAIN_LIBRARIES})

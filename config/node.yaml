@@ -1,16 +1,18 @@
 # Options of the domino_sim node itself (the scene and physics keys are in paper.yaml).
 # Loaded by launch/wave.launch into the node's private namespace (/domino_sim/...).
-real_time_factor: 1.0      # simulated seconds per wall second (-); [0, 1000]; 0 = as fast as possible
+# Each line: key: default  # meaning (unit); range. The table in src/ros/params.cpp is the
+# source; test_node_options checks that this file matches it.
+real_time_factor: 1.0      # simulated seconds per wall second; 0 = as fast as possible (-); [0, 1000]
 tf_rate: 60.0              # TF, markers and /clock rate, in simulated time (Hz); [1, 1000]
 state_rate: 10.0           # wave_state rate, in simulated time (Hz); [0.1, 100]
 tf_refresh_period: 1.0     # every frame is republished this often, moved or not, in simulated and in wall time (s); [0.01, 100]
-auto_push: true            # start with domino 1 pushed by omega0 (true|false); false: call ~push
-floor_events: true         # publish domino-floor contact events too (true|false)
-contact_markers: false     # draw the current contact points (true|false)
-marker_mode: auto          # auto | mesh (one mesh per domino) | shared (one STL file per shape) | box
+auto_push: true            # start with domino 1 pushed by omega0; false: call ~push (-); true|false
+floor_events: true         # publish domino-floor contact events too (-); true|false
+contact_markers: false     # draw the current contact points (-); true|false
+marker_mode: auto          # mesh: one mesh per domino, shared: one STL file per shape, box; auto: mesh up to mesh_max_count (-); auto|mesh|shared|box
 mesh_resolution: 8         # cells per box-face edge of a domino mesh, 12 n^2 triangles (-); [1, 32]
 mesh_max_count: 200        # auto draws per-domino meshes up to this many dominoes, then shared (-); [0, 100000]
-record: false              # record a bag from the start (true|false); see also the ~record service
-bag: domino_sim.bag        # bag path; relative paths are relative to the node's working directory
-shutdown_on_finish: false  # exit once the wave has finished (true|false)
+record: false              # record a bag from the start; see also the ~record service (-); true|false
+bag: domino_sim.bag        # bag path; relative paths are relative to the node's working directory (-); a writable file path
+shutdown_on_finish: false  # exit once the wave has finished (-); true|false
 clock_start: 1.0           # ROS time of the first episode's start (s); (0, 1e9]

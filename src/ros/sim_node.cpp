@@ -23,14 +23,15 @@ std::string fmt(double v, int prec = 4) {
   return os.str();
 }
 
-std::string squarenessText(const core::SimConfig& c) { return core::getParam(c, "squareness"); }
+std::string squarenessText(const core::SimConfig& c) { return core::getParamText(c, "squareness"); }
 
-// a double as text that reads back exactly (for core::setParam)
-std::string exact(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
+// Set typed values in order, then check the whole config; "" or the first error.
+std::string applyAll(const std::vector<std::pair<std::string, core::ParamValue>>& kv, core::SimConfig* cfg) {
+  for (const auto& p : kv) {
+    const std::string err = core::setParam(*cfg, p.first, p.second);
+    if (!err.empty()) return err;
+  }
+  return core::validateConfig(*cfg);
 }
 
 }  // namespace
@@ -288,27 +289,22 @@ void SimNode::publishState() {
 
 std::string SimNode::applyRestart(const Restart::Request& req, core::SimConfig* cfg) const {
   // a field left at 0 (or empty) keeps its current value
-  std::vector<std::pair<std::string, std::string>> kv;
-  if (req.spacing_ratio != 0.0) kv.emplace_back("spacing_ratio", exact(req.spacing_ratio));
+  std::vector<std::pair<std::string, core::ParamValue>> kv;
+  if (req.spacing_ratio != 0.0) kv.emplace_back("spacing_ratio", req.spacing_ratio);
   if (!req.squareness.empty()) {
     if (req.squareness.size() != 1 && req.squareness.size() != 3)
       return "squareness: " + std::to_string(req.squareness.size()) +
-             " values; allowed empty, one value or three (m, n, p), each in [2, 40]";
-    std::string s;
-    for (double v : req.squareness) s += (s.empty() ? "" : ",") + exact(v);
-    kv.emplace_back("squareness", s);
+             " values; allowed empty, one value or three (m, n, p), each in " +
+             core::simParamTable().find("squareness")->info.bounds.text();
+    kv.emplace_back("squareness", std::vector<double>(req.squareness.begin(), req.squareness.end()));
   }
-  if (req.count != 0) kv.emplace_back("count", std::to_string(req.count));
-  if (req.seed != 0) kv.emplace_back("seed", std::to_string(req.seed));
-  if (req.mu_dd != 0.0) kv.emplace_back("mu_dd", exact(req.mu_dd));
-  if (req.mu_df != 0.0) kv.emplace_back("mu_df", exact(req.mu_df));
-  if (req.restitution != 0.0) kv.emplace_back("restitution", exact(req.restitution));
-  if (req.omega0 != 0.0) kv.emplace_back("omega0", exact(req.omega0));
-  for (const auto& p : kv) {
-    const std::string err = core::setParam(*cfg, p.first, p.second);
-    if (!err.empty()) return err;
-  }
-  return core::validateConfig(*cfg);
+  if (req.count != 0) kv.emplace_back("count", static_cast<std::int64_t>(req.count));
+  if (req.seed != 0) kv.emplace_back("seed", static_cast<std::int64_t>(req.seed));
+  if (req.mu_dd != 0.0) kv.emplace_back("mu_dd", req.mu_dd);
+  if (req.mu_df != 0.0) kv.emplace_back("mu_df", req.mu_df);
+  if (req.restitution != 0.0) kv.emplace_back("restitution", req.restitution);
+  if (req.omega0 != 0.0) kv.emplace_back("omega0", req.omega0);
+  return applyAll(kv, cfg);
 }
 
 bool SimNode::onRestart(Restart::Request& req, Restart::Response& res) {
@@ -469,23 +465,26 @@ void SimNode::onReconfigure(WaveConfig& c, uint32_t level) {
   if (level & 1) {
     const WaveConfig cur = currentConfig();
     core::SimConfig cfg = cfg_;
-    std::string err;
-    auto set = [&](const std::string& key, const std::string& value) {
-      if (err.empty()) err = core::setParam(cfg, key, value);
-    };
     // only the fields that differ from what runs (a seed beyond int range, or eta_n's
     // restitution round trip, must not change by being shown)
-    if (c.count != cur.count) set("count", std::to_string(c.count));
-    if (c.spacing_ratio != cur.spacing_ratio) set("spacing_ratio", exact(c.spacing_ratio));
-    if (c.squareness != cur.squareness) set("squareness", c.squareness);
-    if (c.seed != cur.seed) set("seed", std::to_string(c.seed));
-    if (c.mu_dd != cur.mu_dd) set("mu_dd", exact(c.mu_dd));
-    if (c.mu_df != cur.mu_df) set("mu_df", exact(c.mu_df));
-    if (c.restitution != cur.restitution) set("restitution", exact(c.restitution));
-    if (c.omega0 != cur.omega0) set("omega0", exact(c.omega0));
-    if (c.friction_model != cur.friction_model) set("friction_model", c.friction_model);
-    if (c.mass_model != cur.mass_model) set("mass_model", c.mass_model);
-    if (err.empty()) err = core::validateConfig(cfg);
+    std::vector<std::pair<std::string, core::ParamValue>> kv;
+    std::string err;
+    if (c.count != cur.count) kv.emplace_back("count", static_cast<std::int64_t>(c.count));
+    if (c.spacing_ratio != cur.spacing_ratio) kv.emplace_back("spacing_ratio", c.spacing_ratio);
+    if (c.squareness != cur.squareness) {
+      // the one text field: "m,n,p" or one value, parsed at this edge
+      core::ParamValue v;
+      err = core::parseParam(core::simParamTable().find("squareness")->info, c.squareness, &v);
+      kv.emplace_back("squareness", v);
+    }
+    if (c.seed != cur.seed) kv.emplace_back("seed", static_cast<std::int64_t>(c.seed));
+    if (c.mu_dd != cur.mu_dd) kv.emplace_back("mu_dd", c.mu_dd);
+    if (c.mu_df != cur.mu_df) kv.emplace_back("mu_df", c.mu_df);
+    if (c.restitution != cur.restitution) kv.emplace_back("restitution", c.restitution);
+    if (c.omega0 != cur.omega0) kv.emplace_back("omega0", c.omega0);
+    if (c.friction_model != cur.friction_model) kv.emplace_back("friction_model", c.friction_model);
+    if (c.mass_model != cur.mass_model) kv.emplace_back("mass_model", c.mass_model);
+    if (err.empty()) err = applyAll(kv, &cfg);
     if (err.empty() && !startEpisode(cfg, &err)) {
     }
     if (!err.empty()) ROS_ERROR_STREAM("domino_sim: reconfigure refused: " << err << "; the running scene goes on");

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "domino_sim/core/params.h"
+#include "param_list.h"
 #include "run_report.h"
 
 #ifndef DOMINO_SIM_DEFAULT_CONFIG
@@ -45,9 +46,8 @@ int main(int argc, char** argv) {
     } else if (a == "--quiet") {
       quiet = true;
     } else if (a == "--list") {
-      for (const core::ParamInfo& p : core::paramTable())
-        std::cout << p.key << "  [" << p.unit << "]  " << p.range << "  default "
-                  << core::getParam(core::SimConfig(), p.key) << "\n    " << p.doc << "\n";
+      const core::ParamTable<core::SimConfig>& t = core::simParamTable();
+      std::cout << tools::paramListText(t.infos(), t.retired());
       return 0;
     } else if (a == "-h" || a == "--help") {
       usage(std::cout);

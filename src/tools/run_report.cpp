@@ -6,6 +6,7 @@
 #include <ctime>
 
 #include "domino_sim/core/params.h"
+#include "param_list.h"
 
 namespace domino_sim {
 namespace tools {
@@ -97,20 +98,7 @@ nlohmann::json toJson(const RunResult& r) {
   j["real_time_factor"] = r.wall_s > 0.0 ? r.sim_time / r.wall_s : 0.0;
   j["contact_events"] = r.contact_events;
   nlohmann::json p;
-  for (const core::ParamInfo& info : core::paramTable()) {
-    const std::string v = core::getParam(r.cfg, info.key);
-    switch (info.type) {
-      case core::ParamType::kDouble: p[info.key] = std::stod(v); break;
-      case core::ParamType::kInt: p[info.key] = std::stoll(v); break;
-      case core::ParamType::kBool: p[info.key] = (v == "true"); break;
-      case core::ParamType::kEnum: p[info.key] = v; break;
-      case core::ParamType::kVector: {
-        const auto& s = r.cfg.domino.squareness;
-        p[info.key] = {s[0], s[1], s[2]};
-        break;
-      }
-    }
-  }
+  for (const core::ParamInfo& info : core::paramTable()) p[info.key] = toJson(*core::getParam(r.cfg, info.key));
   j["params"] = p;
   j["solver"] = {{"pair_tests", r.stats.pair_tests},
                  {"pair_solves", r.stats.pair_solves},

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -31,7 +32,7 @@ TEST(Params, PaperYamlHoldsEveryKeyAtItsDefault) {
   text << in.rdbuf();
   for (const ParamInfo& p : paramTable()) {
     EXPECT_EQ(getParam(loaded, p.key), getParam(defaults, p.key)) << p.key;
-    if (p.key != "restitution")  // derived from eta_n; documented there
+    if (!p.derived)  // restitution: derived from eta_n; documented there
       EXPECT_TRUE(contains(text.str(), "\n" + p.key + ":")) << p.key << " missing in paper.yaml";
   }
   EXPECT_EQ(validateConfig(loaded), "");
@@ -85,6 +86,7 @@ TEST_P(ParamsBadInput, NamesTheKeyAndTheRangeAndChangesNothing) {
   for (const std::string& m : GetParam().must_mention)
     EXPECT_TRUE(contains(err, m)) << "'" << err << "' lacks '" << m << "'";
   EXPECT_EQ(getParam(c, "count"), getParam(before, "count")) << "config changed on failure";
+  for (const ParamInfo& p : paramTable()) EXPECT_EQ(getParam(c, p.key), getParam(before, p.key)) << p.key;
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -96,11 +98,13 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"squareness=7,x,7", {"squareness", "not a number"}},
                       BadInput{"spacing_ratio=nan", {"spacing_ratio", "finite"}},
                       BadInput{"dt=inf", {"dt", "finite"}},
-                      BadInput{"count=3.5", {"count", "[1, 100000]"}},
+                      BadInput{"count=3.5", {"count", "3.5", "not an integer", "[1, 100000]"}},
+                      BadInput{"count=many", {"count", "not an integer", "[1, 100000]"}},
                       BadInput{"count=0", {"count", "[1, 100000]"}},
                       BadInput{"mu_dd=-0.1", {"mu_dd", "[0, 10]"}},
                       BadInput{"eta_n=1", {"eta_n", "[0, 1)"}},
                       BadInput{"restitution=0", {"restitution", "(0, 1]"}},
+                      BadInput{"seed=-1", {"seed", "[0, 9007199254740992]"}},
                       BadInput{"friction_model=glue", {"friction_model", "spring|dynamic"}},
                       BadInput{"integrator=rk4", {"integrator", "ab3|verlet|euler"}},
                       BadInput{"sleep=maybe", {"sleep", "true|false"}},
@@ -139,8 +143,122 @@ TEST(Params, EveryKeyRoundTripsAndIsDocumented) {
     EXPECT_FALSE(p.unit.empty()) << p.key;
     EXPECT_FALSE(p.range.empty()) << p.key;
     EXPECT_FALSE(p.doc.empty()) << p.key;
+    EXPECT_FALSE(p.group.empty()) << p.key;
+    // text edge
     SimConfig c;
-    EXPECT_EQ(setParam(c, p.key, getParam(d, p.key)), "") << p.key;
-    EXPECT_EQ(getParam(c, p.key), getParam(d, p.key)) << p.key;
+    EXPECT_EQ(setParamText(c, p.key, getParamText(d, p.key)), "") << p.key;
+    EXPECT_EQ(getParamText(c, p.key), getParamText(d, p.key)) << p.key;
+    // typed: the value read is the value set, of the key's type
+    SimConfig t;
+    const ParamValue v = *getParam(d, p.key);
+    EXPECT_EQ(setParam(t, p.key, v), "") << p.key;
+    EXPECT_EQ(*getParam(t, p.key), v) << p.key;
   }
+}
+
+TEST(Params, TypedValuesRoundTripAwayFromTheDefaults) {
+  // a value of each key other than its default (inside the range) comes back unchanged
+  for (const ParamInfo& p : paramTable()) {
+    ParamValue v;
+    switch (p.type) {
+      case ParamType::kDouble: v = p.bounds.lo_open ? 0.5 * (p.bounds.lo + std::get<double>(p.def))
+                                                    : p.bounds.lo; break;
+      case ParamType::kInt: v = static_cast<std::int64_t>(p.bounds.hi); break;
+      case ParamType::kBool: v = !std::get<bool>(p.def); break;
+      case ParamType::kEnum: v = p.choices.back(); break;
+      case ParamType::kVector: v = std::vector<double>{2.0, 3.5, 40.0}; break;
+      case ParamType::kString: v = std::string("x"); break;
+    }
+    SimConfig c;
+    ASSERT_EQ(setParam(c, p.key, v), "") << p.key << " = " << formatValue(v);
+    if (p.derived)  // restitution -> eta -> restitution: to rounding
+      EXPECT_NEAR(std::get<double>(*getParam(c, p.key)), std::get<double>(v), 1e-14) << p.key;
+    else
+      EXPECT_EQ(*getParam(c, p.key), v) << p.key;
+    if (!p.derived) EXPECT_EQ(validateConfig(c).find(p.key + ":"), std::string::npos) << validateConfig(c);
+  }
+}
+
+TEST(Params, DefaultsComeFromTheTable) {
+  const SimConfig d;
+  for (const ParamInfo& p : paramTable()) EXPECT_EQ(*getParam(d, p.key), p.def) << p.key;
+  // restitution is derived: e of the default eta_n
+  const ParamInfo* r = nullptr;
+  for (const ParamInfo& p : paramTable())
+    if (p.key == "restitution") r = &p;
+  ASSERT_NE(r, nullptr);
+  EXPECT_TRUE(r->derived);
+  EXPECT_EQ(std::get<double>(r->def), restitutionFromEta(d.contact.eta_n));
+  // a spec built on its own has the same defaults as the one inside SimConfig
+  EXPECT_EQ(ContactSpec().eta_t, d.contact.eta_t);
+  EXPECT_EQ(DominoSpec().squareness, d.domino.squareness);
+  EXPECT_EQ(SceneSpec().count, d.scene.count);
+  EXPECT_EQ(SolverSpec().sleep_speed, d.solver.sleep_speed);
+  EXPECT_EQ(RunSpec().t_end, d.run.t_end);
+}
+
+TEST(Params, TypedValuesAreConverted) {
+  SimConfig c;
+  // an integer for a double key, an integral double for an integer key, one number for a list
+  EXPECT_EQ(setParam(c, "spacing_ratio", std::int64_t{2}), "");
+  EXPECT_EQ(c.scene.spacing_ratio, 2.0);
+  EXPECT_EQ(setParam(c, "count", 12.0), "");
+  EXPECT_EQ(c.scene.count, 12);
+  EXPECT_EQ(setParam(c, "squareness", 4.0), "");
+  EXPECT_EQ(c.domino.squareness, (std::array<double, 3>{4, 4, 4}));
+  EXPECT_EQ(setParam(c, "friction_model", std::string("dynamic")), "");
+  EXPECT_EQ(c.contact.friction_model, FrictionModel::kDynamic);
+  // refused, with the key, the value and the range; nothing changes
+  const SimConfig before = c;
+  EXPECT_EQ(setParam(c, "count", 12.5), "count: 12.5 is not an integer; allowed [1, 100000]");
+  EXPECT_EQ(setParam(c, "count", 1e30), "count: 1e30 is out of range; allowed [1, 100000]");
+  EXPECT_EQ(setParam(c, "seed", std::int64_t{-1}), "seed: -1 is out of range; allowed [0, 9007199254740992]");
+  EXPECT_EQ(setParam(c, "spacing_ratio", 0.0), "spacing_ratio: 0 is out of range; allowed (0, 10]");
+  EXPECT_EQ(setParam(c, "restitution", 0.0), "restitution: 0 is out of range; allowed (0, 1]");
+  EXPECT_NE(setParam(c, "spacing_ratio", std::nan("")).find("finite"), std::string::npos);
+  EXPECT_NE(setParam(c, "spacing_ratio", true).find("not a number"), std::string::npos);
+  EXPECT_NE(setParam(c, "spacing_ratio", std::string("1.8")).find("not a number"), std::string::npos);
+  EXPECT_NE(setParam(c, "sleep", 2.0).find("true|false"), std::string::npos);
+  EXPECT_NE(setParam(c, "mass_model", std::int64_t{1}).find("superquadric|cuboid"), std::string::npos);
+  EXPECT_NE(setParam(c, "squareness", std::vector<double>{7, 7}).find("has 2 values"), std::string::npos);
+  EXPECT_NE(setParam(c, "squareness", std::vector<double>{7, 1, 7}).find("[2, 40]"), std::string::npos);
+  EXPECT_NE(setParam(c, "dt", 1e-3 * 2).find("(0, 0.001] s"), std::string::npos);
+  EXPECT_NE(setParam(c, "nope", 1.0).find("unknown key 'nope'"), std::string::npos);
+  for (const ParamInfo& p : paramTable()) EXPECT_EQ(getParam(c, p.key), getParam(before, p.key)) << p.key;
+}
+
+TEST(Params, ValidateChecksEveryFieldTyped) {
+  SimConfig c;
+  c.solver.pair_window = 9;  // set in code
+  EXPECT_EQ(validateConfig(c), "pair_window: 9 is out of range; allowed [1, 8]");
+  c = SimConfig();
+  c.solver.wake_overlap = 0.0;
+  EXPECT_EQ(validateConfig(c), "wake_overlap: 0 is out of range; allowed (0, 0.001] m");
+  c = SimConfig();
+  c.contact.friction_model = static_cast<FrictionModel>(7);
+  EXPECT_NE(validateConfig(c).find("friction_model"), std::string::npos);
+  c = SimConfig();
+  c.run.t_end = std::nan("");
+  EXPECT_NE(validateConfig(c).find("t_end: nan is not a finite number"), std::string::npos);
+}
+
+TEST(Params, TextEdgeParsesEachTypeOnce) {
+  const ParamInfo* count = &simParamTable().find("count")->info;
+  const ParamInfo* sq = &simParamTable().find("squareness")->info;
+  ParamValue v;
+  EXPECT_EQ(parseParam(*count, " 42 ", &v), "");
+  EXPECT_EQ(v, ParamValue(std::int64_t{42}));
+  EXPECT_EQ(parseParam(*count, "1e3", &v), "");  // a number; checkParam makes it 1000
+  ParamValue typed;
+  EXPECT_EQ(checkParam(*count, v, &typed), "");
+  EXPECT_EQ(typed, ParamValue(std::int64_t{1000}));
+  EXPECT_EQ(parseParam(*sq, "7, 7,4", &v), "");
+  EXPECT_EQ(v, ParamValue(std::vector<double>{7, 7, 4}));
+  EXPECT_EQ(parseParam(*sq, std::vector<std::string>{"2", "3"}, &v), "");
+  EXPECT_NE(parseParam(*count, std::vector<std::string>{"2"}, &v).find("a list is not allowed"), std::string::npos);
+  EXPECT_EQ(formatValue(ParamValue(std::vector<double>{7, 7, 4.5})), "7,7,4.5");
+  EXPECT_EQ(formatNumber(1e9), "1e9");
+  EXPECT_EQ(formatNumber(2e-7), "2e-7");
+  EXPECT_EQ(formatNumber(100000), "100000");
+  EXPECT_EQ(formatNumber(0.1 + 0.2), "0.30000000000000004");
 }

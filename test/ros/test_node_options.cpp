@@ -1,44 +1,95 @@
-// config/node.yaml documents every node option at its default (no ROS master needed).
+// The node's option table: config/node.yaml documents every option at its default with its
+// unit and range, and validateOptions checks the table's ranges (no ROS master needed).
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <fstream>
 #include <set>
 
 #include "domino_sim/ros_bridge/params.h"
 
+using namespace domino_sim;
 using namespace domino_sim::ros_bridge;
 
+namespace {
+std::string nodeYaml() { return std::string(DOMINO_SIM_SOURCE_DIR) + "/config/node.yaml"; }
+}  // namespace
+
 TEST(NodeOptions, NodeYamlMatchesTheTable) {
-  const YAML::Node y = YAML::LoadFile(std::string(DOMINO_SIM_SOURCE_DIR) + "/config/node.yaml");
+  const YAML::Node y = YAML::LoadFile(nodeYaml());
   std::set<std::string> in_yaml;
   for (const auto& kv : y) in_yaml.insert(kv.first.as<std::string>());
   std::set<std::string> in_table;
   for (const OptionInfo& o : nodeOptionTable()) in_table.insert(o.key);
   EXPECT_EQ(in_yaml, in_table);
 
+  // every value, read through the table, is the table's default
+  NodeOptions loaded;
+  loaded.tf_rate = 5.0;  // must be overwritten by the file
+  std::vector<std::string> warnings;
+  ASSERT_EQ(nodeParamTable().loadYaml(nodeYaml(), true, loaded, &warnings), "");
+  EXPECT_TRUE(warnings.empty());
   const NodeOptions d;
-  EXPECT_DOUBLE_EQ(y["real_time_factor"].as<double>(), d.real_time_factor);
-  EXPECT_DOUBLE_EQ(y["tf_rate"].as<double>(), d.tf_rate);
-  EXPECT_DOUBLE_EQ(y["state_rate"].as<double>(), d.state_rate);
-  EXPECT_DOUBLE_EQ(y["tf_refresh_period"].as<double>(), d.tf_refresh_period);
-  EXPECT_EQ(y["auto_push"].as<bool>(), d.auto_push);
-  EXPECT_EQ(y["floor_events"].as<bool>(), d.floor_events);
-  EXPECT_EQ(y["contact_markers"].as<bool>(), d.contact_markers);
-  EXPECT_EQ(y["marker_mode"].as<std::string>(), d.marker_mode);
-  EXPECT_EQ(y["mesh_resolution"].as<int>(), d.mesh_resolution);
-  EXPECT_EQ(y["mesh_max_count"].as<int>(), d.mesh_max_count);
-  EXPECT_EQ(y["record"].as<bool>(), d.record);
-  EXPECT_EQ(y["bag"].as<std::string>(), d.bag);
-  EXPECT_EQ(y["shutdown_on_finish"].as<bool>(), d.shutdown_on_finish);
-  EXPECT_DOUBLE_EQ(y["clock_start"].as<double>(), d.clock_start);
+  for (const OptionInfo& o : nodeOptionTable()) {
+    EXPECT_EQ(*nodeParamTable().get(loaded, o.key), o.def) << o.key;
+    EXPECT_EQ(*nodeParamTable().get(d, o.key), o.def) << o.key;
+  }
   EXPECT_EQ(validateOptions(d), "");
+
+  // each line's comment says "(unit); range"
+  std::ifstream in(nodeYaml());
+  std::string line;
+  std::set<std::string> documented;
+  while (std::getline(in, line)) {
+    const auto colon = line.find(':'), hash = line.find('#');
+    if (line.empty() || line[0] == '#' || colon == std::string::npos || hash == std::string::npos) continue;
+    const std::string key = line.substr(0, colon);
+    const core::ParamTable<NodeOptions>::Entry* e = nodeParamTable().find(key);
+    ASSERT_NE(e, nullptr) << key;
+    EXPECT_NE(line.find("(" + e->info.unit + "); " + e->info.range, hash), std::string::npos)
+        << key << ": the comment should say (" << e->info.unit << "); " << e->info.range;
+    documented.insert(key);
+  }
+  EXPECT_EQ(documented, in_table);
 }
 
-TEST(NodeOptions, ValidationNamesTheKey) {
+TEST(NodeOptions, Defaults) {
+  const NodeOptions d;
+  EXPECT_EQ(d.real_time_factor, 1.0);
+  EXPECT_EQ(d.tf_rate, 60.0);
+  EXPECT_EQ(d.marker_mode, "auto");
+  EXPECT_EQ(d.bag, "domino_sim.bag");
+  EXPECT_EQ(d.mesh_resolution, 8);
+  EXPECT_TRUE(d.auto_push);
+  EXPECT_EQ(d.clock_start, 1.0);
+}
+
+TEST(NodeOptions, ValidationNamesTheKeyAndTheRange) {
   NodeOptions o;
   o.tf_rate = 0.0;
-  EXPECT_NE(validateOptions(o).find("tf_rate"), std::string::npos);
+  EXPECT_EQ(validateOptions(o), "tf_rate: 0 is out of range; allowed [1, 1000] Hz");
   o = NodeOptions();
   o.marker_mode = "sprites";
-  EXPECT_NE(validateOptions(o).find("auto|mesh|shared|box"), std::string::npos);
+  EXPECT_EQ(validateOptions(o), "marker_mode: 'sprites' is not allowed; allowed auto|mesh|shared|box");
+  o = NodeOptions();
+  o.clock_start = 0.0;
+  EXPECT_EQ(validateOptions(o), "clock_start: 0 is out of range; allowed (0, 1e9] s");
+  o = NodeOptions();
+  o.mesh_resolution = 33;
+  EXPECT_EQ(validateOptions(o), "mesh_resolution: 33 is out of range; allowed [1, 32]");
+}
+
+TEST(NodeOptions, TypedSetKeepsTheOptionsOnFailure) {
+  NodeOptions o;
+  const core::ParamTable<NodeOptions>& t = nodeParamTable();
+  EXPECT_EQ(t.set(o, "mesh_resolution", 4.0), "");  // an integral double for an int key
+  EXPECT_EQ(o.mesh_resolution, 4);
+  EXPECT_EQ(t.set(o, "tf_rate", std::int64_t{30}), "");  // an int for a double key
+  EXPECT_EQ(o.tf_rate, 30.0);
+  EXPECT_NE(t.set(o, "mesh_resolution", 4.5).find("not an integer"), std::string::npos);
+  EXPECT_NE(t.set(o, "bag", 3.0).find("bag"), std::string::npos);
+  EXPECT_NE(t.set(o, "colour", 3.0).find("unknown key 'colour'"), std::string::npos);
+  EXPECT_EQ(o.mesh_resolution, 4);
+  EXPECT_EQ(o.bag, "domino_sim.bag");
 }

@@ -1,7 +1,8 @@
-// SimConfig: every input of a domino_sim run, with its default, unit and range.
-// Defaults are the paper's (Lu, Third & Mueller, Granular Matter 16, 2014, Table 1).
-// The same keys are used in config/paper.yaml, on the domino_run command line and
-// as ROS parameters; see params.h for the table that names and checks them.
+// SimConfig: every input of a domino_sim run, each field with its meaning and unit.
+// Key names, ranges and defaults (the paper's: Lu, Third & Mueller, Granular Matter 16, 2014,
+// Table 1) are written once, in the parameter table (params.h, src/core/params.cpp); the
+// same keys are used in config/paper.yaml, on the domino_run command line (--list) and as
+// ROS parameters.
 #pragma once
 
 #include <array>
@@ -27,75 +28,90 @@ enum class IntegratorType {
   kEuler,   ///< symplectic (semi-implicit) Euler, quaternion by exponential map
 };
 
+/// Build a spec with every field zero; SimConfig() then fills in the table's defaults.
+struct Unset {};
+
 /// Shape and bulk material of one domino. Body axes: x along the row (thickness),
 /// y across the row (width), z up (height).
 struct DominoSpec {
-  double thickness = 0.0077;  ///< T, full length along body x (m); (0, 1]
-  double width = 0.0219;      ///< W, full length along body y (m); (0, 1]
-  double height = 0.0432;     ///< H, full length along body z (m); (0, 1]
-  /// [m, n, p]: exponents of |x/a|^m + |y/b|^n + |z/c|^p = 1; each in [2, 40]
-  std::array<double, 3> squareness{{7.0, 7.0, 7.0}};
-  double density = 631.0;  ///< rho (kg/m^3); (0, 1e5]
-  MassModel mass_model = MassModel::kSuperquadric;
+  DominoSpec();  ///< the table's defaults (as SimConfig().domino)
+  explicit DominoSpec(Unset) {}
+  double thickness{};  ///< T, full length along body x (m)
+  double width{};      ///< W, full length along body y (m)
+  double height{};     ///< H, full length along body z (m)
+  /// [m, n, p]: exponents of |x/a|^m + |y/b|^n + |z/c|^p = 1 (-)
+  std::array<double, 3> squareness{};
+  double density{};  ///< rho (kg/m^3)
+  MassModel mass_model{};
 };
 
 /// Contact law (paper Eqs. 1-2). Stiffnesses are per particle; a pair uses the series
 /// value 1/k_ij = 1/k_i + 1/k_j, the floor has the particles' stiffnesses and infinite mass.
 struct ContactSpec {
-  double kn = 1.0e4;      ///< normal spring stiffness k_n of one particle (N/m); (0, 1e9]
-  double kt = 5.0e3;      ///< tangential spring stiffness k_t of one particle (N/m); (0, 1e9]
-  double eta_n = 0.194;   ///< normal damping factor eta_n (-); [0, 1)
-  double eta_t = 0.194;   ///< tangential damping factor eta_t (-); [0, 1)
-  double mu_dd = 0.11;    ///< domino-domino Coulomb friction coefficient (-); [0, 10]
-  double mu_df = 0.90;    ///< domino-floor Coulomb friction coefficient (-); [0, 10]
-  FrictionModel friction_model = FrictionModel::kSpring;
+  ContactSpec();  ///< the table's defaults (as SimConfig().contact)
+  explicit ContactSpec(Unset) {}
+  double kn{};     ///< normal spring stiffness k_n of one particle (N/m)
+  double kt{};     ///< tangential spring stiffness k_t of one particle (N/m)
+  double eta_n{};  ///< normal damping factor eta_n (-)
+  double eta_t{};  ///< tangential damping factor eta_t (-)
+  double mu_dd{};  ///< domino-domino Coulomb friction coefficient (-)
+  double mu_df{};  ///< domino-floor Coulomb friction coefficient (-)
+  FrictionModel friction_model{};
   /// Eq. (1) clips the normal force at zero (no attraction). false drops the max(0, .),
   /// for checks against the linear damped oscillator only.
-  bool no_attraction = true;
+  bool no_attraction{};
 };
 
 /// The row of dominoes.
 struct SceneSpec {
-  int count = 30;               ///< N, number of dominoes; [1, 100000]
-  double spacing_ratio = 1.8;   ///< s = lambda / T, face-to-face gap over thickness (-); (0, 10]
-  double position_noise = 5e-4; ///< max horizontal placement deviation, uniform in a disc (m); [0, 0.01]
-  std::uint64_t seed = 1;       ///< seed of the placement noise; [0, 2^63)
+  SceneSpec();  ///< the table's defaults (as SimConfig().scene)
+  explicit SceneSpec(Unset) {}
+  int count{};               ///< N, number of dominoes
+  double spacing_ratio{};    ///< s = lambda / T, face-to-face gap over thickness (-)
+  double position_noise{};   ///< max horizontal placement deviation, uniform in a disc (m)
+  std::uint64_t seed{};      ///< seed of the placement noise
   /// initial angular velocity of domino 1 about its leading bottom edge, toward the row
-  /// (rad/s); [0, 200]. 0 leaves domino 1 standing (nothing happens unless pushed).
-  double omega0 = 10.0;
+  /// (rad/s). 0 leaves domino 1 standing (nothing happens unless pushed).
+  double omega0{};
 };
 
 /// Numerics.
 struct SolverSpec {
-  double dt = 5e-5;  ///< time step (s); (0, 1e-3]
-  IntegratorType integrator = IntegratorType::kAB3;
-  double gravity = 9.81;  ///< magnitude of gravity along -z (m/s^2); [0, 100]
-  /// candidate pairs are (i, i+1) ... (i, i+pair_window); [1, 8]
-  int pair_window = 2;
+  SolverSpec();  ///< the table's defaults (as SimConfig().solver)
+  explicit SolverSpec(Unset) {}
+  double dt{};  ///< time step (s)
+  IntegratorType integrator{};
+  double gravity{};  ///< magnitude of gravity along -z (m/s^2)
+  /// candidate pairs are (i, i+1) ... (i, i+pair_window) (-)
+  int pair_window{};
   /// skip (sleep) bodies that, with every body they touch, have been still for sleep_time
-  bool sleep = true;
-  double sleep_speed = 2e-3;  ///< speed below which a body counts as still (m/s); (0, 1]
-  double sleep_time = 0.05;   ///< stillness needed before a body sleeps (s); (0, 10]
+  bool sleep{};
+  double sleep_speed{};  ///< speed (and spin times radius) below which a body counts as still (m/s)
+  double sleep_time{};   ///< stillness needed before a body sleeps (s)
   /// a sleeper wakes when the overlap of a contact with an awake body changes by more than
-  /// this (m); (0, 1e-3]. 2e-7 m is 1 mN at the paper's series stiffness.
-  double wake_overlap = 2e-7;
+  /// this (m). 2e-7 m is 1 mN at the paper's series stiffness.
+  double wake_overlap{};
   /// numerical blow-up bound: an overlap deeper than this fraction of the smallest
-  /// half length stops the run with an error; (0, 1]
-  double max_overlap_ratio = 0.5;
+  /// half length stops the run with an error (-)
+  double max_overlap_ratio{};
 };
 
 /// Run control for batch runs (domino_run) and recording.
 struct RunSpec {
-  double t_end = 1.5;       ///< simulated time of a batch run (s); (0, 1000]
-  double sample_dt = 1e-3;  ///< interval of the tilt time series (s); 0 = no series; [0, 10]
+  RunSpec();  ///< the table's defaults (as SimConfig().run)
+  explicit RunSpec(Unset) {}
+  double t_end{};      ///< simulated time of a batch run (s)
+  double sample_dt{};  ///< interval of the tilt time series (s); 0 = no series
 };
 
+/// Every input of a run. SimConfig() gives every field the table's default (params.h).
 struct SimConfig {
-  DominoSpec domino;
-  ContactSpec contact;
-  SceneSpec scene;
-  SolverSpec solver;
-  RunSpec run;
+  SimConfig();
+  DominoSpec domino{Unset{}};
+  ContactSpec contact{Unset{}};
+  SceneSpec scene{Unset{}};
+  SolverSpec solver{Unset{}};
+  RunSpec run{Unset{}};
 };
 
 /// Name of an enum value as used in YAML / key=value ("spring", "ab3", ...).

@@ -1,49 +1,58 @@
-// The parameter table: one entry per user-facing key (config/paper.yaml, domino_run
-// key=value, ROS parameters, dynamic_reconfigure), with unit, range and documentation.
-// Everything that reads user input goes through setParam(), so a key is spelled,
-// range-checked and documented in exactly one place.
+// The parameter table of SimConfig: one entry per user-facing key (config/paper.yaml,
+// domino_run key=value, ROS parameters, dynamic_reconfigure, the restart service) with its
+// type, unit, typed range, typed default, doc and the field it sets (param_table.h). Values
+// are typed; text is parsed only at the edges (YAML, key=value, a ROS string), so a key is
+// spelled, range-checked, defaulted and documented in exactly one place.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "domino_sim/core/config.h"
+#include "domino_sim/core/param_table.h"
 
 namespace domino_sim {
 namespace core {
 
-enum class ParamType { kDouble, kInt, kBool, kEnum, kVector };
+/// The table (src/core/params.cpp), in documentation order; its retired() keys (none yet) are
+/// accepted with a warning and ignored.
+const ParamTable<SimConfig>& simParamTable();
 
-struct ParamInfo {
-  std::string key;
-  ParamType type;
-  std::string unit;   ///< SI unit, "-" for dimensionless
-  std::string range;  ///< allowed values, human readable ("(0, 10]", "spring|dynamic")
-  std::string doc;    ///< one line: what it is
-};
-
-/// All keys, in documentation order.
+/// Every key, in documentation order (simParamTable().infos()).
 const std::vector<ParamInfo>& paramTable();
 
-/// Set one key from its text value ("1.8", "7", "7,7,4", "true", "ab3").
-/// Returns an empty string on success, else a message naming the key and its range;
-/// on failure cfg is left unchanged.
-std::string setParam(SimConfig& cfg, const std::string& key, const std::string& value);
+/// Set one key from a typed value. A retired key adds a warning to *warnings (if given) and
+/// changes nothing. "" on success, else a message naming the key, the value and the range
+/// ("spacing_ratio: -1 is out of range; allowed (0, 10]"); on failure cfg is unchanged.
+std::string setParam(SimConfig& cfg, const std::string& key, const ParamValue& value,
+                     std::vector<std::string>* warnings = nullptr);
 
-/// Current value of a key as text (the form setParam accepts). Empty for unknown keys.
-std::string getParam(const SimConfig& cfg, const std::string& key);
+/// The text edge: set one key from text ("1.8", "7", "7,7,4", "true", "ab3").
+std::string setParamText(SimConfig& cfg, const std::string& key, const std::string& text,
+                         std::vector<std::string>* warnings = nullptr);
 
-/// Checks that involve several keys (placement noise against the gap, dt against the
-/// contact time). Empty string when the configuration is usable.
+/// Current value of a key, typed; nullopt for unknown keys.
+std::optional<ParamValue> getParam(const SimConfig& cfg, const std::string& key);
+/// The same as text (the form setParamText reads); "" for unknown keys.
+std::string getParamText(const SimConfig& cfg, const std::string& key);
+
+/// Every field against its range, then the checks that involve several keys (placement
+/// noise against the gap, dt against the contact time). "" when the configuration is usable.
 std::string validateConfig(const SimConfig& cfg);
 
 /// Apply a flat YAML map of key: value (values scalars or, for squareness, a sequence).
 /// Unknown keys and bad values are errors; returns "" on success. cfg changes only on success.
-std::string loadYamlFile(const std::string& path, SimConfig& cfg);
-std::string loadYamlString(const std::string& text, SimConfig& cfg);
+/// Retired keys add a warning to *warnings.
+std::string loadYamlFile(const std::string& path, SimConfig& cfg,
+                         std::vector<std::string>* warnings = nullptr);
+std::string loadYamlString(const std::string& text, SimConfig& cfg,
+                           std::vector<std::string>* warnings = nullptr);
 
-/// Apply "key=value" arguments in order (later ones win). "" on success.
-std::string applyKeyValues(const std::vector<std::string>& args, SimConfig& cfg);
+/// Apply "key=value" arguments in order (later ones win). "" on success; cfg changes only
+/// on success.
+std::string applyKeyValues(const std::vector<std::string>& args, SimConfig& cfg,
+                           std::vector<std::string>* warnings = nullptr);
 
 }  // namespace core
 }  // namespace domino_sim

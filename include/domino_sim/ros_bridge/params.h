@@ -1,6 +1,7 @@
 // ROS parameters <-> SimConfig and NodeOptions: the only place that reads the parameter
 // server. Scene and physics keys are the core's table (config/paper.yaml); the node's own
-// keys are below, each with unit, default and range (also in config/node.yaml).
+// options have a table of the same kind (core/param_table.h, src/ros/params.cpp), with unit,
+// range, default and doc written once; config/node.yaml documents them.
 #pragma once
 
 #include <ros/node_handle.h>
@@ -9,39 +10,45 @@
 #include <vector>
 
 #include "domino_sim/core/config.h"
+#include "domino_sim/core/param_table.h"
 
 namespace domino_sim {
 namespace ros_bridge {
 
+/// The node's own options. NodeOptions() gives every field the table's default
+/// (nodeParamTable()); ranges are there too.
 struct NodeOptions {
-  double real_time_factor = 1.0;  ///< simulated s per wall s; [0, 1000]; 0 = as fast as possible
-  double tf_rate = 60.0;          ///< TF, markers and /clock, in simulated time (Hz); [1, 1000]
-  double state_rate = 10.0;       ///< wave_state, in simulated time (Hz); [0.1, 100]
-  double tf_refresh_period = 1.0; ///< every frame is republished this often, sim and wall (s); [0.01, 100]
-  bool auto_push = true;          ///< start the scene with domino 1 pushed (else: push service)
-  bool floor_events = true;       ///< publish domino-floor contact events
-  bool contact_markers = false;   ///< draw the current contact points
-  std::string marker_mode = "auto";  ///< auto|mesh|shared|box (auto: mesh up to mesh_max_count)
-  int mesh_resolution = 8;        ///< cells per box face edge of a domino mesh; [1, 32]
-  int mesh_max_count = 200;       ///< auto mode draws per-domino meshes up to this count; [0, 100000]
-  bool record = false;            ///< record a bag from the start
-  std::string bag = "domino_sim.bag";  ///< bag path (relative: to the node's working directory)
-  bool shutdown_on_finish = false;  ///< exit once the wave has finished (for batch runs)
-  double clock_start = 1.0;       ///< ROS time of the first episode's start (s); (0, 1e9]
+  NodeOptions();
+  double real_time_factor{};   ///< simulated s per wall s (-); 0 = as fast as possible
+  double tf_rate{};            ///< TF, markers and /clock, in simulated time (Hz)
+  double state_rate{};         ///< wave_state, in simulated time (Hz)
+  double tf_refresh_period{};  ///< every frame is republished this often, sim and wall (s)
+  bool auto_push{};            ///< start the scene with domino 1 pushed (else: push service)
+  bool floor_events{};         ///< publish domino-floor contact events
+  bool contact_markers{};      ///< draw the current contact points
+  std::string marker_mode;     ///< auto|mesh|shared|box (auto: mesh up to mesh_max_count)
+  int mesh_resolution{};       ///< cells per box face edge of a domino mesh (-)
+  int mesh_max_count{};        ///< auto mode draws per-domino meshes up to this count (-)
+  bool record{};               ///< record a bag from the start
+  std::string bag;             ///< bag path (relative: to the node's working directory)
+  bool shutdown_on_finish{};   ///< exit once the wave has finished (for batch runs)
+  double clock_start{};        ///< ROS time of the first episode's start (s)
 };
 
-/// The node's own keys, for documentation and the unknown-key check.
-struct OptionInfo {
-  std::string key, unit, range, doc;
-};
-const std::vector<OptionInfo>& nodeOptionTable();
+/// The node's options: key, unit, range, default, doc and field of each.
+const core::ParamTable<NodeOptions>& nodeParamTable();
+/// Every option, in documentation order (nodeParamTable().infos()).
+const std::vector<core::ParamInfo>& nodeOptionTable();
+using OptionInfo = core::ParamInfo;
 
-/// Read the private parameters. Bad values are reported in *errors (each naming the key
-/// and its allowed range) and the default is kept; unknown private keys are errors too.
+/// Read the private parameters, typed (XmlRpc int, double, bool, string, array; a string is
+/// parsed only for a key that is not text, e.g. squareness "7,7,4"). Bad values are reported
+/// in *errors (each naming the key, the value and its allowed range) and the default is kept;
+/// unknown private keys are errors too. Retired keys add a warning to *warnings.
 void loadParams(const ros::NodeHandle& pnh, core::SimConfig* cfg, NodeOptions* opt,
-                std::vector<std::string>* errors);
+                std::vector<std::string>* errors, std::vector<std::string>* warnings = nullptr);
 
-/// Check node options; "" when usable, else a message naming the key and range.
+/// Check node options against the table; "" when usable, else a message naming the key and range.
 std::string validateOptions(const NodeOptions& opt);
 
 }  // namespace ros_bridge
