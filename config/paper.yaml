@@ -2,6 +2,7 @@
 # Section 2 and Table 1). Flat keys, SI units. The same keys are accepted as key=value by
 # domino_run, as ROS parameters of the node, and (the scene ones) by the restart service.
 # `domino_run --list` prints this table from the code that checks it.
+# Retired: pair_window (the broad phase finds every overlapping pair; accepted with a warning).
 
 # --- scene -------------------------------------------------------------------
 count: 30              # number of dominoes N (-); [1, 100000]
@@ -32,7 +33,6 @@ no_attraction: true    # max(0, .) of Eq. (1) (true|false; false only for checks
 dt: 5.0e-5             # time step (s); (0, 1e-3] and at most 1/10 of a collision
 integrator: ab3        # ab3 (paper) | verlet | euler
 gravity: 9.81          # (m/s^2); [0, 100]
-pair_window: 2         # contact candidates are dominoes i, j with |i - j| <= pair_window (-); [1, 8]
 sleep: true            # skip bodies that, with all they touch, have been still for sleep_time (true|false)
 sleep_speed: 0.002     # still below this speed, and spin times radius (m/s); (0, 1]
 sleep_time: 0.05       # (s); (0, 10]

@@ -135,8 +135,6 @@ ParamTable<SimConfig> buildTable() {
       [](auto& c) -> auto& { return c.solver.integrator; });
   t.real("gravity", "m/s^2", B::closed(0.0, 100.0), 9.81, "gravitational acceleration along -z",
          [](auto& c) -> auto& { return c.solver.gravity; });
-  t.integer("pair_window", "-", 1, 8, 2, "dominoes i and j are tested for contact when |i - j| <= pair_window",
-            [](auto& c) -> auto& { return c.solver.pair_window; });
   t.boolean("sleep", true, "skip bodies that, with all they touch, have been still for sleep_time",
             [](auto& c) -> auto& { return c.solver.sleep; });
   t.real("sleep_speed", "m/s", B::openLo(0.0, 1.0), 2e-3,
@@ -151,6 +149,9 @@ ParamTable<SimConfig> buildTable() {
   t.real("max_overlap_ratio", "-", B::openLo(0.0, 1.0), 0.5,
          "blow-up bound: overlap over the smallest half length that stops the run",
          [](auto& c) -> auto& { return c.solver.max_overlap_ratio; });
+  t.retire("pair_window",
+           "pair_window is no longer needed: the broad phase finds every pair of dominoes whose "
+           "bounding boxes overlap; ignored");
   // run control
   t.group("run");
   t.real("t_end", "s", B::openLo(0.0, 1000.0), 1.5, "simulated time of a batch run",

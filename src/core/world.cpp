@@ -110,7 +110,7 @@ void World::init(const Scene& scene) {
   }
 
   pairs_.clear();
-  const int window = cfg_.solver.pair_window;
+  const int window = 2;  // pairs (i, i+1) and (i, i+2); pair_window is retired
   for (std::size_t i = 0; i < n; ++i)
     for (int d = 1; d <= window && i + d < n; ++d) {
       PairSlot s;

@@ -45,8 +45,9 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       contacts_(pnh_, &bag_),
       diag_(nh_, pnh_) {
   // parameters: bad values are reported and replaced by their defaults
-  loadParams(pnh_, &cfg_, &opt_, &param_errors_);
+  loadParams(pnh_, &cfg_, &opt_, &param_errors_, &param_warnings_);
   for (const std::string& e : param_errors_) ROS_ERROR_STREAM("domino_sim: " << e);
+  for (const std::string& w : param_warnings_) ROS_WARN_STREAM("domino_sim: " << w);
   clock_ = EpisodeClock(opt_.clock_start);
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 100);
@@ -499,6 +500,9 @@ void SimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
   } else if (!param_errors_.empty()) {
     s.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%zu parameter errors at start-up (defaults used)",
                param_errors_.size());
+  } else if (!param_warnings_.empty()) {
+    s.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%zu parameter warnings at start-up",
+               param_warnings_.size());
   } else if (behind_) {
     s.summaryf(diagnostic_msgs::DiagnosticStatus::WARN,
                "falling behind: achieved real-time factor %.2f of %.2f requested", achieved_rtf_,
@@ -517,6 +521,8 @@ void SimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
   s.add("recording", bag_.isOpen() ? bag_.path() : std::string("off"));
   for (std::size_t k = 0; k < param_errors_.size(); ++k)
     s.add("parameter error " + std::to_string(k + 1), param_errors_[k]);
+  for (std::size_t k = 0; k < param_warnings_.size(); ++k)
+    s.add("parameter warning " + std::to_string(k + 1), param_warnings_[k]);
 }
 
 }  // namespace ros_bridge

@@ -1,6 +1,7 @@
 // domino_run: run one domino scene without ROS, as fast as the machine allows.
 //   domino_run [--config FILE] [--json FILE] [--quiet] [--list] key=value ...
-// Keys override config/paper.yaml (or --config FILE); see --list for every key.
+// Keys override config/paper.yaml (or --config FILE); see --list for every key. Retired keys
+// (pair_window) are accepted with a warning on stderr.
 // Exit status: 0 done, 2 bad input, 3 numerical blow-up (the JSON then says why).
 #include <cstdio>
 #include <fstream>
@@ -62,14 +63,16 @@ int main(int argc, char** argv) {
   }
 
   core::SimConfig cfg;
+  std::vector<std::string> warnings;
   if (!config_path.empty()) {
-    const std::string err = core::loadYamlFile(config_path, cfg);
+    const std::string err = core::loadYamlFile(config_path, cfg, &warnings);
     if (!err.empty()) {
       std::cerr << "domino_run: " << err << "\n";
       return 2;
     }
   }
-  std::string err = core::applyKeyValues(kv, cfg);
+  std::string err = core::applyKeyValues(kv, cfg, &warnings);
+  for (const std::string& w : warnings) std::cerr << "domino_run: warning: " << w << "\n";
   if (err.empty()) err = core::validateConfig(cfg);
   if (!err.empty()) {
     std::cerr << "domino_run: " << err << "\n";

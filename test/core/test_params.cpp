@@ -227,10 +227,44 @@ TEST(Params, TypedValuesAreConverted) {
   for (const ParamInfo& p : paramTable()) EXPECT_EQ(getParam(c, p.key), getParam(before, p.key)) << p.key;
 }
 
+TEST(Params, PairWindowIsRetiredWithAWarning) {
+  const std::string msg =
+      "pair_window is no longer needed: the broad phase finds every pair of dominoes whose "
+      "bounding boxes overlap; ignored";
+  for (const ParamInfo& p : paramTable()) EXPECT_NE(p.key, "pair_window");
+  SimConfig c;
+  const SimConfig d;
+  std::vector<std::string> w;
+  EXPECT_EQ(applyKeyValues({"pair_window=3", "count=5"}, c, &w), "");
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], msg);
+  EXPECT_EQ(c.scene.count, 5);
+  w.clear();
+  EXPECT_EQ(loadYamlString("pair_window: 2\ncount: 6\n", c, &w), "");
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], msg);
+  EXPECT_EQ(c.scene.count, 6);
+  w.clear();
+  EXPECT_EQ(setParam(c, "pair_window", std::int64_t{8}, &w), "");
+  EXPECT_EQ(setParam(c, "pair_window", std::string("anything"), &w), "");
+  EXPECT_EQ(w.size(), 2u);
+  EXPECT_EQ(setParam(c, "pair_window", 1.0), "") << "no warnings list: still no error";
+  // a file says where
+  w.clear();
+  const std::string path = ::testing::TempDir() + "/pair_window.yaml";
+  std::ofstream(path) << "pair_window: 2\n";
+  EXPECT_EQ(loadYamlFile(path, c, &w), "");
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], path + ": " + msg);
+  ASSERT_EQ(simParamTable().retired().size(), 1u);
+  EXPECT_EQ(simParamTable().retired()[0].key, "pair_window");
+  EXPECT_EQ(simParamTable().retired()[0].message, msg);
+}
+
 TEST(Params, ValidateChecksEveryFieldTyped) {
   SimConfig c;
-  c.solver.pair_window = 9;  // set in code
-  EXPECT_EQ(validateConfig(c), "pair_window: 9 is out of range; allowed [1, 8]");
+  c.scene.count = 0;  // set in code
+  EXPECT_EQ(validateConfig(c), "count: 0 is out of range; allowed [1, 100000]");
   c = SimConfig();
   c.solver.wake_overlap = 0.0;
   EXPECT_EQ(validateConfig(c), "wake_overlap: 0 is out of range; allowed (0, 0.001] m");

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Bad launch parameters are reported by name and range, and the node runs with defaults."""
+"""Bad launch parameters are reported by name and range, and the node runs with defaults;
+a retired parameter (pair_window) is a warning."""
 import sys
 import time
 import unittest
@@ -25,6 +26,10 @@ class TestBadParams(unittest.TestCase):
         errors = " | ".join(kv.value for kv in status.values if kv.key.startswith("parameter error"))
         for part in ("spacing_ratio", "(0, 10]", "squareness", "[2, 40]"):
             self.assertIn(part, errors)
+        self.assertNotIn("pair_window", errors, "a retired key is not an error")
+        warnings = " | ".join(kv.value for kv in status.values if kv.key.startswith("parameter warning"))
+        self.assertIn("pair_window is no longer needed: the broad phase finds every pair of dominoes "
+                      "whose bounding boxes overlap; ignored", warnings)
 
 
 if __name__ == "__main__":

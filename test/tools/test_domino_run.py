@@ -78,6 +78,22 @@ class DominoRunCli(unittest.TestCase):
         self.assertIn("spacing_ratio", p.stdout)
         self.assertIn("(0, 10]", p.stdout)
 
+    def test_pair_window_is_retired_with_a_warning(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "r.json")
+            cfg = os.path.join(d, "old.yaml")
+            with open(cfg, "w") as f:
+                f.write("pair_window: 3\ncount: 5\n")
+            p = run("--config", cfg, "pair_window=2", "t_end=0.05", "--quiet", "--json", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            msg = ("pair_window is no longer needed: the broad phase finds every pair of dominoes "
+                   "whose bounding boxes overlap; ignored")
+            self.assertEqual(p.stderr.count(msg), 2, p.stderr)
+            self.assertIn(cfg + ": " + msg, p.stderr)
+            j = json.load(open(out))
+            self.assertNotIn("pair_window", j["params"])
+            self.assertEqual(j["params"]["count"], 5)
+
 
 if __name__ == "__main__":
     unittest.main(argv=[sys.argv[0]])

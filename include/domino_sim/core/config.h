@@ -82,8 +82,6 @@ struct SolverSpec {
   double dt{};  ///< time step (s)
   IntegratorType integrator{};
   double gravity{};  ///< magnitude of gravity along -z (m/s^2)
-  /// candidate pairs are (i, i+1) ... (i, i+pair_window) (-)
-  int pair_window{};
   /// skip (sleep) bodies that, with every body they touch, have been still for sleep_time
   bool sleep{};
   double sleep_speed{};  ///< speed (and spin times radius) below which a body counts as still (m/s)

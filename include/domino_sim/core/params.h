@@ -15,8 +15,8 @@
 namespace domino_sim {
 namespace core {
 
-/// The table (src/core/params.cpp), in documentation order; its retired() keys (none yet) are
-/// accepted with a warning and ignored.
+/// The table (src/core/params.cpp), in documentation order; its retired() keys are accepted
+/// with a warning and ignored (pair_window).
 const ParamTable<SimConfig>& simParamTable();
 
 /// Every key, in documentation order (simParamTable().infos()).

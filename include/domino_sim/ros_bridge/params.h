@@ -44,7 +44,7 @@ using OptionInfo = core::ParamInfo;
 /// Read the private parameters, typed (XmlRpc int, double, bool, string, array; a string is
 /// parsed only for a key that is not text, e.g. squareness "7,7,4"). Bad values are reported
 /// in *errors (each naming the key, the value and its allowed range) and the default is kept;
-/// unknown private keys are errors too. Retired keys add a warning to *warnings.
+/// unknown private keys are errors too. Retired keys (pair_window) add a warning to *warnings.
 void loadParams(const ros::NodeHandle& pnh, core::SimConfig* cfg, NodeOptions* opt,
                 std::vector<std::string>* errors, std::vector<std::string>* warnings = nullptr);
 

@@ -64,6 +64,7 @@ class SimNode {
   core::SimConfig cfg_;  ///< the running episode's configuration
   NodeOptions opt_;
   std::vector<std::string> param_errors_;  ///< bad parameters found at start-up
+  std::vector<std::string> param_warnings_;  ///< retired parameters found at start-up
   std::unique_ptr<core::World> world_;
   std::uint32_t episode_ = 0;
   EpisodeClock clock_;
