@@ -12,7 +12,10 @@ contact_markers: false     # draw the current contact points (-); true|false
 marker_mode: auto          # mesh: one mesh per domino, shared: one STL file per shape, box; auto: mesh up to mesh_max_count (-); auto|mesh|shared|box
 mesh_resolution: 8         # cells per box-face edge of a domino mesh, 12 n^2 triangles (-); [1, 32]
 mesh_max_count: 200        # auto draws per-domino meshes up to this many dominoes, then shared (-); [0, 100000]
+marker_moving_speed: 0.005 # drawn as toppling when its speed or spin times radius exceeds this (m/s); (0, 10]
+marker_standing_tilt: 0.03490658503988659  # drawn as standing below this tilt, 2 degrees (rad); (0, 1.5708]
 record: false              # record a bag from the start; see also the ~record service (-); true|false
 bag: domino_sim.bag        # bag path; relative paths are relative to the node's working directory (-); a writable file path
 shutdown_on_finish: false  # exit once the wave has finished (-); true|false
 clock_start: 1.0           # ROS time of the first episode's start (s); (0, 1e9]
+finish_energy: 1.0e-8      # without sleeping, finished once the kinetic energy stays below this for sleep_time (J); (0, 1]

@@ -33,12 +33,18 @@ no_attraction: true    # max(0, .) of Eq. (1) (true|false; false only for checks
 dt: 5.0e-5             # time step (s); (0, 1e-3] and at most 1/10 of a collision
 integrator: ab3        # ab3 (paper) | verlet | euler
 gravity: 9.81          # (m/s^2); [0, 100]
+box_margin: 2.0e-4     # narrow-phase boxes grow by min(box_margin, box_margin_ratio x smallest half length) (m); (0, 0.01]
+box_margin_ratio: 0.05 # (-); (0, 1]
+broadphase_margin: 1.0e-3  # broad-phase boxes are enlarged by this; refreshed after a body moved this far (m); [0, 0.1]
 sleep: true            # skip bodies that, with all they touch, have been still for sleep_time (true|false)
 sleep_speed: 0.002     # still below this speed, and spin times radius (m/s); (0, 1]
 sleep_time: 0.05       # (s); (0, 10]
+still_drift: 2.0e-6    # still also while within this of where the still period began (m); (0, 0.001]
+still_angle: 1.0e-4    # the same for the orientation (rad); (0, 0.1]
 wake_overlap: 2.0e-7   # a sleeper wakes when a contact with an awake body changes overlap by more (m); (0, 1e-3]
 max_overlap_ratio: 0.5 # blow-up bound: overlap / smallest half length (-); (0, 1]
 
 # --- batch runs ----------------------------------------------------------------------
 t_end: 1.5             # simulated time of a domino_run (s); (0, 1000]
 sample_dt: 0.001       # interval of the tilt time series in the JSON (s); [0, 10]; 0 = none
+tilt_dense_max_count: 1000  # the JSON has the dense tilt matrix tilt.deg only up to this many dominoes (-); [0, 100000]

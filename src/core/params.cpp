@@ -135,6 +135,15 @@ ParamTable<SimConfig> buildTable() {
       [](auto& c) -> auto& { return c.solver.integrator; });
   t.real("gravity", "m/s^2", B::closed(0.0, 100.0), 9.81, "gravitational acceleration along -z",
          [](auto& c) -> auto& { return c.solver.gravity; });
+  t.real("box_margin", "m", B::openLo(0.0, 0.01), 2e-4,
+         "the narrow phase's bounding boxes grow by min(box_margin, box_margin_ratio x smallest half length)",
+         [](auto& c) -> auto& { return c.solver.box_margin; });
+  t.real("box_margin_ratio", "-", B::openLo(0.0, 1.0), 0.05,
+         "cap of the box margin as a fraction of the smallest half length of the scene's shapes",
+         [](auto& c) -> auto& { return c.solver.box_margin_ratio; });
+  t.real("broadphase_margin", "m", B::closed(0.0, 0.1), 1e-3,
+         "the broad phase's boxes are enlarged by this, refreshed after a body moved this far",
+         [](auto& c) -> auto& { return c.solver.broadphase_margin; });
   t.boolean("sleep", true, "skip bodies that, with all they touch, have been still for sleep_time",
             [](auto& c) -> auto& { return c.solver.sleep; });
   t.real("sleep_speed", "m/s", B::openLo(0.0, 1.0), 2e-3,
@@ -143,6 +152,12 @@ ParamTable<SimConfig> buildTable() {
   t.real("sleep_time", "s", B::openLo(0.0, 10.0), 0.05,
          "stillness (of a body and the bodies it touches) needed before it sleeps",
          [](auto& c) -> auto& { return c.solver.sleep_time; });
+  t.real("still_drift", "m", B::openLo(0.0, 1e-3), 2e-6,
+         "a body within this of where its still period began is still, even if it jitters faster",
+         [](auto& c) -> auto& { return c.solver.still_drift; });
+  t.real("still_angle", "rad", B::openLo(0.0, 0.1), 1e-4,
+         "the same as still_drift for the body's orientation",
+         [](auto& c) -> auto& { return c.solver.still_angle; });
   t.real("wake_overlap", "m", B::openLo(0.0, 1e-3), 2e-7,
          "a sleeper wakes when a contact with an awake body changes its overlap by more",
          [](auto& c) -> auto& { return c.solver.wake_overlap; });
@@ -159,6 +174,9 @@ ParamTable<SimConfig> buildTable() {
   t.real("sample_dt", "s", B::closed(0.0, 10.0), 1e-3,
          "interval of the recorded tilt time series (0: none)",
          [](auto& c) -> auto& { return c.run.sample_dt; });
+  t.integer("tilt_dense_max_count", "-", 0, 100000, 1000,
+            "the batch JSON has the dense tilt matrix tilt.deg only up to this many dominoes",
+            [](auto& c) -> auto& { return c.run.tilt_dense_max_count; });
   return t;
 }
 

@@ -90,7 +90,7 @@ void World::init(const Scene& scene) {
   double min_half = kInf;
   for (const ShapeDef& s : scene.shapes) min_half = std::min(min_half, s.shape.half().minCoeff());
   max_depth_ = cfg_.solver.max_overlap_ratio * min_half;
-  box_margin_ = std::min(2e-4, 0.05 * min_half);
+  box_margin_ = std::min(cfg_.solver.box_margin, cfg_.solver.box_margin_ratio * min_half);
 
   for (std::size_t i = 0; i < n; ++i) {
     const BodyInit& b = scene.bodies[i];
@@ -576,10 +576,10 @@ void World::updateSleep() {
     if (!awake[i]) continue;
     // still: slow, or jittering in place. A flat face on a single contact point rocks in a
     // tiny limit cycle (~1e-5 rad, see doc/contact.md) faster than sleep_speed allows; its
-    // pose stays within 2 um and 1e-4 rad of where the still period began.
+    // pose stays within still_drift and still_angle of where the still period began.
     const bool slow = st_.v[i].norm() < vs && st_.w[i].norm() * radius_[i] < vs;
-    const bool in_place = still_time_[i] > 0.0 && (st_.x[i] - anchor_x_[i]).norm() < 2e-6 &&
-                          st_.q[i].angularDistance(anchor_q_[i]) < 1e-4;
+    const bool in_place = still_time_[i] > 0.0 && (st_.x[i] - anchor_x_[i]).norm() < cfg_.solver.still_drift &&
+                          st_.q[i].angularDistance(anchor_q_[i]) < cfg_.solver.still_angle;
     if (slow || in_place) {
       if (still_time_[i] == 0.0) {
         anchor_x_[i] = st_.x[i];

@@ -55,12 +55,12 @@ visualization_msgs::Marker worldMarker(const std::string& ns, int type, const ro
 
 }  // namespace
 
-DominoLook classify(const core::World& w, std::size_t i) {
+DominoLook classify(const core::World& w, std::size_t i, double moving_speed, double standing_tilt) {
   const auto& st = w.state();
   const double r = w.shape(i).boundingRadius();
-  const bool moving = st.awake[i] && (st.v[i].norm() > 5e-3 || st.w[i].norm() * r > 5e-3);
+  const bool moving = st.awake[i] && (st.v[i].norm() > moving_speed || st.w[i].norm() * r > moving_speed);
   if (moving) return DominoLook::kToppling;
-  return w.tilt(i) < 2.0 * M_PI / 180.0 ? DominoLook::kStanding : DominoLook::kResting;
+  return w.tilt(i) < standing_tilt ? DominoLook::kStanding : DominoLook::kResting;
 }
 
 MarkerPublisher::MarkerPublisher(ros::NodeHandle& pnh, BagRecorder* bag) : bag_(bag) {
@@ -119,6 +119,8 @@ void MarkerPublisher::setScene(const core::World& w, const NodeOptions& opt, con
   const std::size_t n = w.bodyCount();
   const core::Superquadric& s = w.shape(0);
   size_ = 2.0 * s.half();
+  moving_speed_ = opt.marker_moving_speed;
+  standing_tilt_ = opt.marker_standing_tilt;
   mode_ = opt.marker_mode;
   if (mode_ == "auto") mode_ = static_cast<int>(n) <= opt.mesh_max_count ? "mesh" : "shared";
   mesh_.clear();
@@ -169,7 +171,7 @@ visualization_msgs::MarkerArray MarkerPublisher::fullArray(const core::World& w,
   }
   a.markers.push_back(floorMarker(stamp));
   for (std::size_t i = 0; i < w.bodyCount(); ++i) {
-    look_[i] = classify(w, i);
+    look_[i] = classify(w, i, moving_speed_, standing_tilt_);
     a.markers.push_back(dominoMarker(i));
   }
   return a;
@@ -190,7 +192,7 @@ std::size_t MarkerPublisher::update(const core::World& w, const ros::Time& stamp
   if (!wanted()) return 0;
   visualization_msgs::MarkerArray a;
   for (std::size_t i = 0; i < w.bodyCount(); ++i) {
-    const DominoLook l = classify(w, i);
+    const DominoLook l = classify(w, i, moving_speed_, standing_tilt_);
     if (l == look_[i]) continue;
     look_[i] = l;
     a.markers.push_back(dominoMarker(i));

@@ -40,6 +40,12 @@ core::ParamTable<NodeOptions> buildTable() {
             [](auto& o) -> auto& { return o.mesh_resolution; });
   t.integer("mesh_max_count", "-", 0, 100000, 200, "auto mode draws per-domino meshes up to this many dominoes",
             [](auto& o) -> auto& { return o.mesh_max_count; });
+  t.real("marker_moving_speed", "m/s", B::openLo(0.0, 10.0), 5e-3,
+         "a domino is drawn as toppling when its speed or spin times radius exceeds this",
+         [](auto& o) -> auto& { return o.marker_moving_speed; });
+  t.real("marker_standing_tilt", "rad", B::openLo(0.0, 1.5708), 0.03490658503988659,
+         "a domino tilted less than this (2 degrees) is drawn as standing",
+         [](auto& o) -> auto& { return o.marker_standing_tilt; });
   t.group("episodes");
   t.boolean("record", false, "record a bag from the start", [](auto& o) -> auto& { return o.record; });
   t.text("bag", "a writable file path", "domino_sim.bag", "bag path (relative: to the node's working directory)",
@@ -48,6 +54,9 @@ core::ParamTable<NodeOptions> buildTable() {
             [](auto& o) -> auto& { return o.shutdown_on_finish; });
   t.real("clock_start", "s", B::openLo(0.0, 1e9), 1.0, "ROS time at the start of the first episode",
          [](auto& o) -> auto& { return o.clock_start; });
+  t.real("finish_energy", "J", B::openLo(0.0, 1.0), 1e-8,
+         "without sleeping, the wave has finished once the kinetic energy stays below this for sleep_time",
+         [](auto& o) -> auto& { return o.finish_energy; });
   return t;
 }
 

@@ -229,7 +229,7 @@ void SimNode::checkFinished() {
   } else {
     // without sleeping: nothing has moved for sleep_time
     const double t = world_->state().time;
-    if (world_->kineticEnergy() < 1e-8) {  // ~2 mm/s for a domino
+    if (world_->kineticEnergy() < opt_.finish_energy) {
       if (still_since_ < 0.0) still_since_ = t;
     } else {
       still_since_ = -1.0;

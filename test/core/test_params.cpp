@@ -105,6 +105,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"eta_n=1", {"eta_n", "[0, 1)"}},
                       BadInput{"restitution=0", {"restitution", "(0, 1]"}},
                       BadInput{"seed=-1", {"seed", "[0, 9007199254740992]"}},
+                      BadInput{"box_margin=0", {"box_margin", "(0, 0.01] m"}},
+                      BadInput{"still_angle=0.2", {"still_angle", "(0, 0.1] rad"}},
+                      BadInput{"tilt_dense_max_count=-1", {"tilt_dense_max_count", "[0, 100000]"}},
                       BadInput{"friction_model=glue", {"friction_model", "spring|dynamic"}},
                       BadInput{"integrator=rk4", {"integrator", "ab3|verlet|euler"}},
                       BadInput{"sleep=maybe", {"sleep", "true|false"}},
@@ -193,8 +196,19 @@ TEST(Params, DefaultsComeFromTheTable) {
   EXPECT_EQ(ContactSpec().eta_t, d.contact.eta_t);
   EXPECT_EQ(DominoSpec().squareness, d.domino.squareness);
   EXPECT_EQ(SceneSpec().count, d.scene.count);
-  EXPECT_EQ(SolverSpec().sleep_speed, d.solver.sleep_speed);
-  EXPECT_EQ(RunSpec().t_end, d.run.t_end);
+  EXPECT_EQ(SolverSpec().still_drift, d.solver.still_drift);
+  EXPECT_EQ(RunSpec().tilt_dense_max_count, d.run.tilt_dense_max_count);
+}
+
+TEST(Params, NamedThresholds) {
+  const SimConfig d;
+  EXPECT_EQ(d.solver.box_margin, 2e-4);
+  EXPECT_EQ(d.solver.box_margin_ratio, 0.05);
+  EXPECT_EQ(d.solver.broadphase_margin, 1e-3);
+  EXPECT_EQ(d.solver.still_drift, 2e-6);
+  EXPECT_EQ(d.solver.still_angle, 1e-4);
+  EXPECT_EQ(d.run.tilt_dense_max_count, 1000);
+  EXPECT_EQ(d.scene.seed, 1u);
 }
 
 TEST(Params, TypedValuesAreConverted) {
@@ -266,8 +280,8 @@ TEST(Params, ValidateChecksEveryFieldTyped) {
   c.scene.count = 0;  // set in code
   EXPECT_EQ(validateConfig(c), "count: 0 is out of range; allowed [1, 100000]");
   c = SimConfig();
-  c.solver.wake_overlap = 0.0;
-  EXPECT_EQ(validateConfig(c), "wake_overlap: 0 is out of range; allowed (0, 0.001] m");
+  c.solver.still_drift = 0.0;
+  EXPECT_EQ(validateConfig(c), "still_drift: 0 is out of range; allowed (0, 0.001] m");
   c = SimConfig();
   c.contact.friction_model = static_cast<FrictionModel>(7);
   EXPECT_NE(validateConfig(c).find("friction_model"), std::string::npos);

@@ -82,10 +82,21 @@ struct SolverSpec {
   double dt{};  ///< time step (s)
   IntegratorType integrator{};
   double gravity{};  ///< magnitude of gravity along -z (m/s^2)
+  /// the narrow phase's bounding boxes are grown by min(box_margin, box_margin_ratio x the
+  /// smallest half length of the scene's shapes) (m)
+  double box_margin{};
+  double box_margin_ratio{};  ///< see box_margin (-)
+  /// the broad phase's boxes are enlarged by this, so that they need refreshing only after a
+  /// body has moved this far (m)
+  double broadphase_margin{};
   /// skip (sleep) bodies that, with every body they touch, have been still for sleep_time
   bool sleep{};
   double sleep_speed{};  ///< speed (and spin times radius) below which a body counts as still (m/s)
   double sleep_time{};   ///< stillness needed before a body sleeps (s)
+  /// a body within this distance of where its still period began counts as still even if it
+  /// jitters faster than sleep_speed (m)
+  double still_drift{};
+  double still_angle{};  ///< the same for its orientation (rad)
   /// a sleeper wakes when the overlap of a contact with an awake body changes by more than
   /// this (m). 2e-7 m is 1 mN at the paper's series stiffness.
   double wake_overlap{};
@@ -100,6 +111,8 @@ struct RunSpec {
   explicit RunSpec(Unset) {}
   double t_end{};      ///< simulated time of a batch run (s)
   double sample_dt{};  ///< interval of the tilt time series (s); 0 = no series
+  /// the batch tool's JSON has the dense tilt matrix tilt.deg only up to this many dominoes (-)
+  int tilt_dense_max_count{};
 };
 
 /// Every input of a run. SimConfig() gives every field the table's default (params.h).

@@ -21,8 +21,10 @@ namespace ros_bridge {
 
 enum class DominoLook : std::uint8_t { kStanding = 0, kToppling = 1, kResting = 2 };
 
-/// Classify a domino: toppling while it moves, else standing (tilt < 2 deg) or resting.
-DominoLook classify(const core::World& w, std::size_t i);
+/// Classify a domino: toppling while it moves (awake, and its speed or spin times radius above
+/// moving_speed, m/s), else standing (tilt below standing_tilt, rad) or resting. The node
+/// passes its options marker_moving_speed and marker_standing_tilt.
+DominoLook classify(const core::World& w, std::size_t i, double moving_speed, double standing_tilt);
 
 class MarkerPublisher {
  public:
@@ -51,6 +53,7 @@ class MarkerPublisher {
   core::Vec3 size_ = core::Vec3::Zero();    // full box size (m)
   double row_start_ = 0.0, row_end_ = 0.0;
   std::vector<DominoLook> look_;
+  double moving_speed_ = 0.0, standing_tilt_ = 0.0;  // from NodeOptions, set by setScene
   bool had_contacts_ = false;
   const core::World* world_ = nullptr;  // the scene, for new subscribers
   ros::Time stamp_;
