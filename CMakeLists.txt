@@ -114,4 +114,11 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME test_domino_run_cli
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/test_domino_run.py
             $<TARGET_FILE:domino_run> ${CMAKE_CURRENT_SOURCE_DIR}/config/paper.yaml)
+  # paper.yaml, the README table and cfg/Wave.cfg against the typed tables
+  add_executable(node_option_list test/ros/node_option_list.cpp src/tools/param_list.cpp)
+  target_include_directories(node_option_list PRIVATE src/tools)
+  target_link_libraries(node_option_list domino_sim_ros nlohmann_json::nlohmann_json)
+  add_test(NAME test_param_table
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/test_param_table.py
+            $<TARGET_FILE:domino_run> $<TARGET_FILE:node_option_list> ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

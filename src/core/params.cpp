@@ -61,7 +61,8 @@ ParamTable<SimConfig> buildTable() {
                                                 : std::array<double, 3>{{l[0], l[1], l[2]}};
           });
   }
-  t.integer("seed", "-", 0, 9007199254740992LL, 1, "seed of the random placement deviations",
+  // seed: a 32-bit ROS int (XmlRpc, dynamic_reconfigure int_t, the Restart service's uint32)
+  t.integer("seed", "-", 0, 2147483647, 1, "seed of the random placement deviations",
             [](auto& c) -> auto& { return c.scene.seed; });
   t.real("position_noise", "m", B::closed(0.0, 0.01), 5e-4,
          "largest horizontal placement deviation of each domino (uniform in a disc)",

@@ -1,5 +1,5 @@
 // domino_run: run one domino scene without ROS, as fast as the machine allows.
-//   domino_run [--config FILE] [--json FILE] [--quiet] [--list] key=value ...
+//   domino_run [--config FILE] [--json FILE] [--quiet] [--list|--list-json|--list-markdown] key=value ...
 // Keys override config/paper.yaml (or --config FILE); see --list for every key. Retired keys
 // (pair_window) are accepted with a warning on stderr.
 // Exit status: 0 done, 2 bad input, 3 numerical blow-up (the JSON then says why).
@@ -21,11 +21,14 @@
 namespace {
 
 void usage(std::ostream& os) {
-  os << "usage: domino_run [--config FILE] [--json FILE] [--quiet] [--list] key=value ...\n"
+  os << "usage: domino_run [--config FILE] [--json FILE] [--quiet] [--list|--list-json|--list-markdown] key=value ...\n"
         "  --config FILE  base parameters (default: the package's config/paper.yaml)\n"
         "  --json FILE    write the measurements and parameters as JSON\n"
         "  --quiet        no summary on stdout\n"
-        "  --list         print every key with unit, range and meaning, then exit\n";
+        "  --list         print every key with unit, range and meaning, then exit\n"
+        "  --list-json    the same as JSON (type, unit, range, lo, hi, open ends, choices,\n"
+        "                 default, doc, group of every key), then exit\n"
+        "  --list-markdown  the same as a Markdown table (as in the README), then exit\n";
 }
 
 }  // namespace
@@ -46,9 +49,11 @@ int main(int argc, char** argv) {
       (a == "--config" ? config_path : json_path) = argv[++i];
     } else if (a == "--quiet") {
       quiet = true;
-    } else if (a == "--list") {
+    } else if (a == "--list" || a == "--list-json" || a == "--list-markdown") {
       const core::ParamTable<core::SimConfig>& t = core::simParamTable();
-      std::cout << tools::paramListText(t.infos(), t.retired());
+      if (a == "--list") std::cout << tools::paramListText(t.infos(), t.retired());
+      if (a == "--list-json") std::cout << tools::paramListJson(t.infos(), t.retired()).dump(2) << "\n";
+      if (a == "--list-markdown") std::cout << tools::paramListMarkdown(t.infos());
       return 0;
     } else if (a == "-h" || a == "--help") {
       usage(std::cout);

@@ -1,5 +1,5 @@
-// A parameter table as text for people and programs: domino_run's --list, and typed values
-// as JSON (the report's params).
+// A parameter table as text for people and programs: the --list, --list-json and
+// --list-markdown outputs of domino_run (and of the node's option table in the tests).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -18,6 +18,15 @@ nlohmann::json toJson(const core::ParamValue& v);
 /// Every key: "key  [unit]  range  default X" and its doc on the next line; then the retired keys.
 std::string paramListText(const std::vector<core::ParamInfo>& infos,
                           const std::vector<core::RetiredParam>& retired);
+
+/// {"keys": [{key, type, unit, range, lo, hi, lo_open, hi_open, choices, sizes, default, doc,
+/// group, derived}, ...], "retired": [{key, message}, ...]}; lo/hi are null for keys without
+/// numeric bounds.
+nlohmann::json paramListJson(const std::vector<core::ParamInfo>& infos,
+                             const std::vector<core::RetiredParam>& retired);
+
+/// A Markdown table: key | unit | range | default | meaning.
+std::string paramListMarkdown(const std::vector<core::ParamInfo>& infos);
 
 }  // namespace tools
 }  // namespace domino_sim

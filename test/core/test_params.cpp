@@ -104,7 +104,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"mu_dd=-0.1", {"mu_dd", "[0, 10]"}},
                       BadInput{"eta_n=1", {"eta_n", "[0, 1)"}},
                       BadInput{"restitution=0", {"restitution", "(0, 1]"}},
-                      BadInput{"seed=-1", {"seed", "[0, 9007199254740992]"}},
+                      BadInput{"seed=2147483648", {"seed", "2147483648", "[0, 2147483647]"}},
+                      BadInput{"seed=-1", {"seed", "[0, 2147483647]"}},
                       BadInput{"box_margin=0", {"box_margin", "(0, 0.01] m"}},
                       BadInput{"still_angle=0.2", {"still_angle", "(0, 0.1] rad"}},
                       BadInput{"tilt_dense_max_count=-1", {"tilt_dense_max_count", "[0, 100000]"}},
@@ -226,7 +227,9 @@ TEST(Params, TypedValuesAreConverted) {
   const SimConfig before = c;
   EXPECT_EQ(setParam(c, "count", 12.5), "count: 12.5 is not an integer; allowed [1, 100000]");
   EXPECT_EQ(setParam(c, "count", 1e30), "count: 1e30 is out of range; allowed [1, 100000]");
-  EXPECT_EQ(setParam(c, "seed", std::int64_t{-1}), "seed: -1 is out of range; allowed [0, 9007199254740992]");
+  EXPECT_EQ(setParam(c, "seed", std::int64_t{2147483648LL}),
+            "seed: 2147483648 is out of range; allowed [0, 2147483647]");
+  EXPECT_EQ(setParam(c, "seed", 2147483648.0), "seed: 2147483648 is out of range; allowed [0, 2147483647]");
   EXPECT_EQ(setParam(c, "spacing_ratio", 0.0), "spacing_ratio: 0 is out of range; allowed (0, 10]");
   EXPECT_EQ(setParam(c, "restitution", 0.0), "restitution: 0 is out of range; allowed (0, 1]");
   EXPECT_NE(setParam(c, "spacing_ratio", std::nan("")).find("finite"), std::string::npos);
@@ -277,8 +280,8 @@ TEST(Params, PairWindowIsRetiredWithAWarning) {
 
 TEST(Params, ValidateChecksEveryFieldTyped) {
   SimConfig c;
-  c.scene.count = 0;  // set in code
-  EXPECT_EQ(validateConfig(c), "count: 0 is out of range; allowed [1, 100000]");
+  c.scene.seed = 2147483648u;  // set in code
+  EXPECT_EQ(validateConfig(c), "seed: 2147483648 is out of range; allowed [0, 2147483647]");
   c = SimConfig();
   c.solver.still_drift = 0.0;
   EXPECT_EQ(validateConfig(c), "still_drift: 0 is out of range; allowed (0, 0.001] m");

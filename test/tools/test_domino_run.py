@@ -53,6 +53,9 @@ class DominoRunCli(unittest.TestCase):
             (["dt=nan"], ["dt", "finite"]),
             (["colour=red"], ["unknown key 'colour'"]),
             (["friction_model=glue"], ["friction_model", "spring|dynamic"]),
+            (["seed=2147483648"], ["seed", "2147483648", "[0, 2147483647]"]),
+            (["count=3.5"], ["count", "3.5", "[1, 100000]"]),
+            (["restitution=0"], ["restitution", "(0, 1]"]),
             (["--bogus"], ["unknown option"]),
         ]
         for args, parts in cases:
@@ -78,6 +81,7 @@ class DominoRunCli(unittest.TestCase):
         self.assertIn("spacing_ratio", p.stdout)
         self.assertIn("(0, 10]", p.stdout)
 
+
     def test_pair_window_is_retired_with_a_warning(self):
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "r.json")
@@ -93,6 +97,40 @@ class DominoRunCli(unittest.TestCase):
             j = json.load(open(out))
             self.assertNotIn("pair_window", j["params"])
             self.assertEqual(j["params"]["count"], 5)
+
+    def test_json_params_are_typed(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "r.json")
+            p = run("count=3", "t_end=0.01", "--quiet", "--json", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            params = json.load(open(out))["params"]
+            listed = json.loads(run("--list-json").stdout)["keys"]
+            self.assertEqual(set(params), {k["key"] for k in listed})
+            types = {"int": int, "double": float, "bool": bool, "enum": str, "vector": list}
+            for k in listed:
+                self.assertIsInstance(params[k["key"]], types[k["type"]], k["key"])
+            self.assertIs(params["sleep"], True)
+            self.assertEqual(params["integrator"], "ab3")
+            self.assertEqual(params["seed"], 1)
+            self.assertEqual(params["box_margin"], 2e-4)
+
+    def test_list_json_and_markdown(self):
+        p = run("--list-json")
+        self.assertEqual(p.returncode, 0)
+        j = json.loads(p.stdout)
+        keys = {k["key"]: k for k in j["keys"]}
+        self.assertEqual(keys["dt"]["default"], 5e-5)
+        self.assertEqual(keys["dt"]["range"], "(0, 0.001]")
+        self.assertEqual(keys["dt"]["unit"], "s")
+        self.assertEqual(keys["squareness"]["default"], [7, 7, 7])
+        self.assertEqual(keys["tilt_dense_max_count"]["default"], 1000)
+        self.assertEqual([r["key"] for r in j["retired"]], ["pair_window"])
+        p = run("--list-markdown")
+        self.assertEqual(p.returncode, 0)
+        lines = p.stdout.splitlines()
+        self.assertEqual(lines[0], "| key | unit | range | default | meaning |")
+        self.assertEqual(len(lines), 2 + len(keys))
+        self.assertIn("| `spacing_ratio` | - | `(0, 10]` | `1.8` |", p.stdout)
 
 
 if __name__ == "__main__":

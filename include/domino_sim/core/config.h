@@ -69,7 +69,7 @@ struct SceneSpec {
   int count{};               ///< N, number of dominoes
   double spacing_ratio{};    ///< s = lambda / T, face-to-face gap over thickness (-)
   double position_noise{};   ///< max horizontal placement deviation, uniform in a disc (m)
-  std::uint64_t seed{};      ///< seed of the placement noise
+  std::uint64_t seed{};      ///< seed of the placement noise (fits a 32-bit ROS int)
   /// initial angular velocity of domino 1 about its leading bottom edge, toward the row
   /// (rad/s). 0 leaves domino 1 standing (nothing happens unless pushed).
   double omega0{};
