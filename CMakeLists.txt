@@ -46,6 +46,7 @@ add_library(domino_sim_core
   src/core/metrics.cpp
   src/core/model.cpp
   src/core/narrow_phase.cpp
+  src/core/param_table.cpp
   src/core/params.cpp
   src/core/scene.cpp
   src/core/sleep.cpp
@@ -61,7 +62,7 @@ if(DOMINO_SIM_NATIVE)
 endif()
 
 # batch tool: one scene without ROS, as fast as the machine allows
-add_executable(domino_run src/tools/domino_run.cpp src/tools/run_report.cpp)
+add_executable(domino_run src/tools/domino_run.cpp src/tools/run_report.cpp src/tools/param_list.cpp)
 target_include_directories(domino_run PRIVATE src/tools)
 target_link_libraries(domino_run domino_sim_core nlohmann_json::nlohmann_json)
 target_compile_definitions(domino_run PRIVATE
@@ -101,7 +102,8 @@ endif()
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   # core tests: plain gtest, no ROS master
-  foreach(t superquadric contact force world params metrics scene mesh alloc golden broad_phase)
+  foreach(t superquadric contact force world param_table params metrics scene mesh alloc golden
+          broad_phase)
     catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp test/core/sim_test_context.cpp)
     target_include_directories(test_core_${t} PRIVATE test/core)
     target_link_libraries(test_core_${t} domino_sim_core ${GTEST_MAIN_LIBRARIES})
@@ -123,4 +125,11 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME test_domino_run_cli
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/test_domino_run.py
             $<TARGET_FILE:domino_run> ${CMAKE_CURRENT_SOURCE_DIR}/config/paper.yaml)
+  # paper.yaml, the README table and cfg/Wave.cfg against the typed tables
+  add_executable(node_option_list test/ros/node_option_list.cpp src/tools/param_list.cpp)
+  target_include_directories(node_option_list PRIVATE src/tools)
+  target_link_libraries(node_option_list domino_sim_ros nlohmann_json::nlohmann_json)
+  add_test(NAME test_param_table
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/test_param_table.py
+            $<TARGET_FILE:domino_run> $<TARGET_FILE:node_option_list> ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

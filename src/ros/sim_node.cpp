@@ -23,14 +23,15 @@ std::string fmt(double v, int prec = 4) {
   return os.str();
 }
 
-std::string squarenessText(const core::SimConfig& c) { return core::getParam(c, "squareness"); }
+std::string squarenessText(const core::SimConfig& c) { return core::getParamText(c, "squareness"); }
 
-// a double as text that reads back exactly (for core::setParam)
-std::string exact(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
+// Set typed values in order, then check the whole config; "" or the first error.
+std::string applyAll(const std::vector<std::pair<std::string, core::ParamValue>>& kv, core::SimConfig* cfg) {
+  for (const auto& p : kv) {
+    const std::string err = core::setParam(*cfg, p.first, p.second);
+    if (!err.empty()) return err;
+  }
+  return core::validateConfig(*cfg);
 }
 
 }  // namespace
@@ -44,8 +45,9 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       contacts_(pnh_, &bag_),
       diag_(nh_, pnh_) {
   // parameters: bad values are reported and replaced by their defaults
-  loadParams(pnh_, &cfg_, &opt_, &param_errors_);
+  loadParams(pnh_, &cfg_, &opt_, &param_errors_, &param_warnings_);
   for (const std::string& e : param_errors_) ROS_ERROR_STREAM("domino_sim: " << e);
+  for (const std::string& w : param_warnings_) ROS_WARN_STREAM("domino_sim: " << w);
   clock_ = EpisodeClock(opt_.clock_start);
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 100);
@@ -227,7 +229,7 @@ void SimNode::checkFinished() {
   } else {
     // without sleeping: nothing has moved for sleep_time
     const double t = world_->state().time;
-    if (world_->kineticEnergy() < 1e-8) {  // ~2 mm/s for a domino
+    if (world_->kineticEnergy() < opt_.finish_energy) {
       if (still_since_ < 0.0) still_since_ = t;
     } else {
       still_since_ = -1.0;
@@ -288,27 +290,22 @@ void SimNode::publishState() {
 
 std::string SimNode::applyRestart(const Restart::Request& req, core::SimConfig* cfg) const {
   // a field left at 0 (or empty) keeps its current value
-  std::vector<std::pair<std::string, std::string>> kv;
-  if (req.spacing_ratio != 0.0) kv.emplace_back("spacing_ratio", exact(req.spacing_ratio));
+  std::vector<std::pair<std::string, core::ParamValue>> kv;
+  if (req.spacing_ratio != 0.0) kv.emplace_back("spacing_ratio", req.spacing_ratio);
   if (!req.squareness.empty()) {
     if (req.squareness.size() != 1 && req.squareness.size() != 3)
       return "squareness: " + std::to_string(req.squareness.size()) +
-             " values; allowed empty, one value or three (m, n, p), each in [2, 40]";
-    std::string s;
-    for (double v : req.squareness) s += (s.empty() ? "" : ",") + exact(v);
-    kv.emplace_back("squareness", s);
+             " values; allowed empty, one value or three (m, n, p), each in " +
+             core::simParamTable().find("squareness")->info.bounds.text();
+    kv.emplace_back("squareness", std::vector<double>(req.squareness.begin(), req.squareness.end()));
   }
-  if (req.count != 0) kv.emplace_back("count", std::to_string(req.count));
-  if (req.seed != 0) kv.emplace_back("seed", std::to_string(req.seed));
-  if (req.mu_dd != 0.0) kv.emplace_back("mu_dd", exact(req.mu_dd));
-  if (req.mu_df != 0.0) kv.emplace_back("mu_df", exact(req.mu_df));
-  if (req.restitution != 0.0) kv.emplace_back("restitution", exact(req.restitution));
-  if (req.omega0 != 0.0) kv.emplace_back("omega0", exact(req.omega0));
-  for (const auto& p : kv) {
-    const std::string err = core::setParam(*cfg, p.first, p.second);
-    if (!err.empty()) return err;
-  }
-  return core::validateConfig(*cfg);
+  if (req.count != 0) kv.emplace_back("count", static_cast<std::int64_t>(req.count));
+  if (req.seed != 0) kv.emplace_back("seed", static_cast<std::int64_t>(req.seed));
+  if (req.mu_dd != 0.0) kv.emplace_back("mu_dd", req.mu_dd);
+  if (req.mu_df != 0.0) kv.emplace_back("mu_df", req.mu_df);
+  if (req.restitution != 0.0) kv.emplace_back("restitution", req.restitution);
+  if (req.omega0 != 0.0) kv.emplace_back("omega0", req.omega0);
+  return applyAll(kv, cfg);
 }
 
 bool SimNode::onRestart(Restart::Request& req, Restart::Response& res) {
@@ -469,23 +466,26 @@ void SimNode::onReconfigure(WaveConfig& c, uint32_t level) {
   if (level & 1) {
     const WaveConfig cur = currentConfig();
     core::SimConfig cfg = cfg_;
-    std::string err;
-    auto set = [&](const std::string& key, const std::string& value) {
-      if (err.empty()) err = core::setParam(cfg, key, value);
-    };
     // only the fields that differ from what runs (a seed beyond int range, or eta_n's
     // restitution round trip, must not change by being shown)
-    if (c.count != cur.count) set("count", std::to_string(c.count));
-    if (c.spacing_ratio != cur.spacing_ratio) set("spacing_ratio", exact(c.spacing_ratio));
-    if (c.squareness != cur.squareness) set("squareness", c.squareness);
-    if (c.seed != cur.seed) set("seed", std::to_string(c.seed));
-    if (c.mu_dd != cur.mu_dd) set("mu_dd", exact(c.mu_dd));
-    if (c.mu_df != cur.mu_df) set("mu_df", exact(c.mu_df));
-    if (c.restitution != cur.restitution) set("restitution", exact(c.restitution));
-    if (c.omega0 != cur.omega0) set("omega0", exact(c.omega0));
-    if (c.friction_model != cur.friction_model) set("friction_model", c.friction_model);
-    if (c.mass_model != cur.mass_model) set("mass_model", c.mass_model);
-    if (err.empty()) err = core::validateConfig(cfg);
+    std::vector<std::pair<std::string, core::ParamValue>> kv;
+    std::string err;
+    if (c.count != cur.count) kv.emplace_back("count", static_cast<std::int64_t>(c.count));
+    if (c.spacing_ratio != cur.spacing_ratio) kv.emplace_back("spacing_ratio", c.spacing_ratio);
+    if (c.squareness != cur.squareness) {
+      // the one text field: "m,n,p" or one value, parsed at this edge
+      core::ParamValue v;
+      err = core::parseParam(core::simParamTable().find("squareness")->info, c.squareness, &v);
+      kv.emplace_back("squareness", v);
+    }
+    if (c.seed != cur.seed) kv.emplace_back("seed", static_cast<std::int64_t>(c.seed));
+    if (c.mu_dd != cur.mu_dd) kv.emplace_back("mu_dd", c.mu_dd);
+    if (c.mu_df != cur.mu_df) kv.emplace_back("mu_df", c.mu_df);
+    if (c.restitution != cur.restitution) kv.emplace_back("restitution", c.restitution);
+    if (c.omega0 != cur.omega0) kv.emplace_back("omega0", c.omega0);
+    if (c.friction_model != cur.friction_model) kv.emplace_back("friction_model", c.friction_model);
+    if (c.mass_model != cur.mass_model) kv.emplace_back("mass_model", c.mass_model);
+    if (err.empty()) err = applyAll(kv, &cfg);
     if (err.empty() && !startEpisode(cfg, &err)) {
     }
     if (!err.empty()) ROS_ERROR_STREAM("domino_sim: reconfigure refused: " << err << "; the running scene goes on");
@@ -500,6 +500,9 @@ void SimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
   } else if (!param_errors_.empty()) {
     s.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%zu parameter errors at start-up (defaults used)",
                param_errors_.size());
+  } else if (!param_warnings_.empty()) {
+    s.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%zu parameter warnings at start-up",
+               param_warnings_.size());
   } else if (behind_) {
     s.summaryf(diagnostic_msgs::DiagnosticStatus::WARN,
                "falling behind: achieved real-time factor %.2f of %.2f requested", achieved_rtf_,
@@ -518,6 +521,8 @@ void SimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
   s.add("recording", bag_.isOpen() ? bag_.path() : std::string("off"));
   for (std::size_t k = 0; k < param_errors_.size(); ++k)
     s.add("parameter error " + std::to_string(k + 1), param_errors_[k]);
+  for (std::size_t k = 0; k < param_warnings_.size(); ++k)
+    s.add("parameter warning " + std::to_string(k + 1), param_warnings_[k]);
 }
 
 }  // namespace ros_bridge

@@ -1,6 +1,7 @@
 // domino_run: run one domino scene without ROS, as fast as the machine allows.
-//   domino_run [--config FILE] [--json FILE] [--quiet] [--list] key=value ...
-// Keys override config/paper.yaml (or --config FILE); see --list for every key.
+//   domino_run [--config FILE] [--json FILE] [--quiet] [--list|--list-json|--list-markdown] key=value ...
+// Keys override config/paper.yaml (or --config FILE); see --list for every key. Retired keys
+// (pair_window) are accepted with a warning on stderr.
 // Exit status: 0 done, 2 bad input, 3 numerical blow-up (the JSON then says why).
 #include <cstdio>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "domino_sim/core/params.h"
+#include "param_list.h"
 #include "run_report.h"
 
 #ifndef DOMINO_SIM_DEFAULT_CONFIG
@@ -19,11 +21,14 @@
 namespace {
 
 void usage(std::ostream& os) {
-  os << "usage: domino_run [--config FILE] [--json FILE] [--quiet] [--list] key=value ...\n"
+  os << "usage: domino_run [--config FILE] [--json FILE] [--quiet] [--list|--list-json|--list-markdown] key=value ...\n"
         "  --config FILE  base parameters (default: the package's config/paper.yaml)\n"
         "  --json FILE    write the measurements and parameters as JSON\n"
         "  --quiet        no summary on stdout\n"
-        "  --list         print every key with unit, range and meaning, then exit\n";
+        "  --list         print every key with unit, range and meaning, then exit\n"
+        "  --list-json    the same as JSON (type, unit, range, lo, hi, open ends, choices,\n"
+        "                 default, doc, group of every key), then exit\n"
+        "  --list-markdown  the same as a Markdown table (as in the README), then exit\n";
 }
 
 }  // namespace
@@ -44,10 +49,11 @@ int main(int argc, char** argv) {
       (a == "--config" ? config_path : json_path) = argv[++i];
     } else if (a == "--quiet") {
       quiet = true;
-    } else if (a == "--list") {
-      for (const core::ParamInfo& p : core::paramTable())
-        std::cout << p.key << "  [" << p.unit << "]  " << p.range << "  default "
-                  << core::getParam(core::SimConfig(), p.key) << "\n    " << p.doc << "\n";
+    } else if (a == "--list" || a == "--list-json" || a == "--list-markdown") {
+      const core::ParamTable<core::SimConfig>& t = core::simParamTable();
+      if (a == "--list") std::cout << tools::paramListText(t.infos(), t.retired());
+      if (a == "--list-json") std::cout << tools::paramListJson(t.infos(), t.retired()).dump(2) << "\n";
+      if (a == "--list-markdown") std::cout << tools::paramListMarkdown(t.infos());
       return 0;
     } else if (a == "-h" || a == "--help") {
       usage(std::cout);
@@ -62,14 +68,16 @@ int main(int argc, char** argv) {
   }
 
   core::SimConfig cfg;
+  std::vector<std::string> warnings;
   if (!config_path.empty()) {
-    const std::string err = core::loadYamlFile(config_path, cfg);
+    const std::string err = core::loadYamlFile(config_path, cfg, &warnings);
     if (!err.empty()) {
       std::cerr << "domino_run: " << err << "\n";
       return 2;
     }
   }
-  std::string err = core::applyKeyValues(kv, cfg);
+  std::string err = core::applyKeyValues(kv, cfg, &warnings);
+  for (const std::string& w : warnings) std::cerr << "domino_run: warning: " << w << "\n";
   if (err.empty()) err = core::validateConfig(cfg);
   if (!err.empty()) {
     std::cerr << "domino_run: " << err << "\n";
