@@ -189,18 +189,12 @@ void World::updatePairs(bool drop) {
 // ---------------------------------------------------------------------------------------
 // narrow phase, wake-ups, forces, contact state
 
-void World::gatherContacts(int body, Pass pass) {
+void World::gatherContacts(int body) {
   for (int k = pairs_.first(body); k >= 0; k = pairs_.next(k, body)) {
     PairContact& c = pairs_.at(k);
     if (c.gathered == eval_id_) continue;
     c.gathered = eval_id_;
     touched_.push_back(k);
-    // a resting body that an awake body reaches joins the simulation (with the state of
-    // its group's representative, see world_rest.cpp); the prediction of a Heun step
-    // leaves it resting
-    const PairLink& l = pairs_.link(k);
-    const int j = l.a == body ? l.b : l.a;
-    if (pass == Pass::kStep && !rest_.empty() && rest_of_[j] >= 0) materialize(j);
   }
 }
 
@@ -214,6 +208,9 @@ void World::solveTouched(std::size_t from) {
 }
 
 void World::wakeBody(int k, Pass pass) {
+  // a resting body that an awake body touches joins with the state of its group's
+  // representative (world_rest.cpp): until then nothing has acted on it. The prediction of
+  // a Heun step wakes it only for that prediction, at rest.
   if (pass == Pass::kStep && !rest_.empty() && rest_of_[k] >= 0) {
     materialize(k);
     if (st_.awake[k]) return;
@@ -230,10 +227,9 @@ bool World::collide(Pass pass) {
   const double t = st_.time;
   ++eval_id_;
 
-  // the contacts of the awake bodies (the list of awake bodies grows while resting bodies
-  // next to them join)
+  // the contacts of the awake bodies
   touched_.clear();
-  for (std::size_t n = 0; n < awake_.size(); ++n) gatherContacts(awake_.list()[n], pass);
+  for (std::size_t n = 0; n < awake_.size(); ++n) gatherContacts(awake_.list()[n]);
 
   // narrow phase
   solveTouched(0);
@@ -255,7 +251,7 @@ bool World::collide(Pass pass) {
         }
       }
       if (woke) {
-        for (std::size_t n = bodies; n < awake_.size(); ++n) gatherContacts(awake_.list()[n], pass);
+        for (std::size_t n = bodies; n < awake_.size(); ++n) gatherContacts(awake_.list()[n]);
         solveTouched(contacts);
       }
     }

@@ -4,16 +4,19 @@
 // narrow-phase box feels only gravity and the floor, and its motion does not depend on
 // where it stands: for two such bodies of the same shape, height and orientation every
 // force, torque and integrator value is the same, bit for bit (the horizontal position
-// enters only as p - x = 0 exactly). So the bodies of such a group are not integrated one
-// by one while they settle: one representative, a World of that body alone, is, until it
-// falls asleep after sleep_time. A member joins the simulation the moment anything reaches
-// it, with the representative's state (its own x and y) and awake, exactly as if it had
-// been integrated all along; when the representative falls asleep the remaining members
-// become ordinary sleeping bodies. A standing row of any length thus costs one body while
-// it settles, and its trajectory is the same as with every body integrated.
+// enters only as p - x, which is exactly 0). So the bodies of such a group are not
+// integrated one by one while they settle: one representative, a World of that body alone,
+// is, until it falls asleep after sleep_time. A member counts as sleeping; the moment an
+// awake body touches it (the wake-up test of a sleeper) it joins with the representative's
+// state at its own x and y, awake, exactly as if it had been integrated all along. When the
+// representative falls asleep (or moves) the remaining members become ordinary bodies. A
+// standing row of any length costs one body while it settles, and its trajectory is the one
+// of integrating every body (test_world_rest, test_golden).
 //
-// Only while a member rests lazily does its reported state differ from the integrated one,
-// in its velocity: the settling jitter of a standing paper domino is ~1e-14 m/s.
+// Only while a member rests this way does its reported state differ from the integrated
+// one, in its velocity: the settling jitter of a standing paper domino is ~1e-14 m/s. The one
+// case that is not bit-identical: a body without a history (pushed, or at t = 0) whose Heun
+// prediction touches a member: the prediction sees the member at rest instead of jittering.
 #include <array>
 #include <cstring>
 #include <map>

@@ -135,7 +135,7 @@ class World {
   bool checkFinite();
 
   // helpers of collide()
-  void gatherContacts(int body, Pass pass);
+  void gatherContacts(int body);
   void solveTouched(std::size_t from);
   void wakeBody(int body, Pass pass);
   void restoreState();
