@@ -44,12 +44,9 @@ double intrinsicSpeed(const std::vector<double>& speeds, int first) {
 void TiltSeries::start(double t, const std::vector<float>& deg, const std::vector<int>& awake) {
   const std::size_t n = deg.size();
   t_.assign(1, t);
-  k_.assign(n, {});
-  deg_.assign(n, {});
-  for (std::size_t i = 0; i < n; ++i) {
-    k_[i].push_back(0);
-    deg_[i].push_back(deg[i]);
-  }
+  initial_ = deg;
+  track_of_.assign(n, -1);
+  tracks_.clear();
   stored_ = n;
   mark_.assign(n, 0);
   noted_.clear();
@@ -61,13 +58,54 @@ void TiltSeries::noteAwake(const std::vector<int>& awake) {
   for (const int i : awake) mark(i);
 }
 
+void TiltSeries::store(int i, std::uint32_t k, float deg) {
+  if (track_of_[i] < 0) {
+    track_of_[i] = static_cast<std::int32_t>(tracks_.size());
+    tracks_.emplace_back();
+  }
+  Track& tr = tracks_[track_of_[i]];
+  const std::size_t r = tr.runs.size();
+  if (r >= 2 && tr.runs[r - 2] + tr.runs[r - 1] == k) {
+    ++tr.runs[r - 1];
+  } else {
+    tr.runs.push_back(k);
+    tr.runs.push_back(1);
+  }
+  tr.deg.push_back(deg);
+}
+
+std::vector<std::uint32_t> TiltSeries::samplesOf(std::size_t i) const {
+  std::vector<std::uint32_t> out{0};
+  if (track_of_[i] < 0) return out;
+  const Track& tr = tracks_[track_of_[i]];
+  for (std::size_t r = 0; r < tr.runs.size(); r += 2)
+    for (std::uint32_t j = 0; j < tr.runs[r + 1]; ++j) out.push_back(tr.runs[r] + j);
+  return out;
+}
+
+std::vector<float> TiltSeries::valuesOf(std::size_t i) const {
+  std::vector<float> out{initial_[i]};
+  if (track_of_[i] >= 0) {
+    const Track& tr = tracks_[track_of_[i]];
+    out.insert(out.end(), tr.deg.begin(), tr.deg.end());
+  }
+  return out;
+}
+
 std::vector<float> TiltSeries::row(std::size_t k) const {
-  std::vector<float> out(k_.size());
-  for (std::size_t i = 0; i < k_.size(); ++i) {
-    const auto& ks = k_[i];
+  std::vector<float> out(initial_);
+  for (std::size_t i = 0; i < initial_.size(); ++i) {
+    if (track_of_[i] < 0) continue;
+    const Track& tr = tracks_[track_of_[i]];
     // the last stored sample at or before k
-    const auto it = std::upper_bound(ks.begin(), ks.end(), static_cast<std::uint32_t>(k));
-    out[i] = deg_[i][static_cast<std::size_t>(it - ks.begin()) - 1];
+    std::size_t offset = 0;
+    for (std::size_t r = 0; r < tr.runs.size(); r += 2) {
+      const std::uint32_t k0 = tr.runs[r], count = tr.runs[r + 1];
+      if (k0 > k) break;
+      const std::size_t j = std::min<std::size_t>(count - 1, k - k0);
+      out[i] = tr.deg[offset + j];
+      offset += count;
+    }
   }
   return out;
 }

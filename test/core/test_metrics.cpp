@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "domino_sim/core/metrics.h"
+#include "domino_sim/core/world.h"
 
 using namespace domino_sim::core;
 
@@ -40,4 +42,40 @@ TEST(Metrics, IntrinsicSpeedAveragesDominoes15ToNMinus2) {
   // a missing speed in the range
   v[20] = kNoValue;
   EXPECT_TRUE(std::isnan(intrinsicSpeed(v)));
+}
+
+// The tilt series stores a domino only while it moves, and loses nothing: every dense row
+// rebuilt from it equals the tilts sampled directly, on a real wave.
+TEST(TiltSeries, StoresOnlyMovingDominoesAndRebuildsEveryRow) {
+  SimConfig cfg;
+  cfg.scene.count = 60;
+  World w(cfg);
+  auto deg = [&w](int i) { return w.tilt(i) * 180.0 / M_PI; };
+  std::vector<float> all(w.bodyCount());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<float>(deg(static_cast<int>(i)));
+  TiltSeries ts;
+  ts.start(0.0, all, w.awakeBodies());
+  std::vector<std::vector<float>> dense{all};
+  const int every = 20;
+  for (int s = 1; s <= 16000; ++s) {
+    ASSERT_TRUE(w.step());
+    if (s % every) {
+      ts.noteAwake(w.awakeBodies());
+      continue;
+    }
+    ts.sample(w.time(), w.awakeBodies(), deg);
+    std::vector<float> row(w.bodyCount());
+    for (std::size_t i = 0; i < row.size(); ++i) row[i] = static_cast<float>(deg(static_cast<int>(i)));
+    dense.push_back(row);
+  }
+  ASSERT_EQ(ts.size(), dense.size());
+  for (std::size_t k = 0; k < dense.size(); k += 7) EXPECT_EQ(ts.row(k), dense[k]) << "sample " << k;
+  EXPECT_EQ(ts.row(dense.size() - 1), dense.back());
+  EXPECT_LT(ts.stored(), dense.size() * w.bodyCount() / 3) << "resting dominoes must not be stored";
+  EXPECT_GT(ts.stored(), w.bodyCount());
+  const auto k = ts.samplesOf(10);
+  const auto v = ts.valuesOf(10);
+  ASSERT_EQ(k.size(), v.size());
+  EXPECT_EQ(k.front(), 0u);
+  EXPECT_TRUE(std::is_sorted(k.begin(), k.end()));
 }

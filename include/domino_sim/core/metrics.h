@@ -45,7 +45,9 @@ double intrinsicSpeed(const std::vector<double>& speeds, int first = 15);
 /// The tilt of every domino from the vertical, sampled every `every` steps, stored only for
 /// the dominoes that moved: at each sample, those that were awake at any step since the last
 /// sample (a sleeping body does not move, so its tilt holds until its next stored sample).
-/// Memory and time per sample follow the awake set, not the count.
+/// Memory and time per sample follow the awake set, not the count: a domino that never moves
+/// costs 12 bytes, one that moves 4 bytes per sample (runs of consecutive samples share
+/// their sample index).
 class TiltSeries {
  public:
   /// Start at sample 0: every domino's tilt (deg) now; awake: the bodies awake now.
@@ -58,24 +60,31 @@ class TiltSeries {
 
   std::size_t size() const { return t_.size(); }
   const std::vector<double>& times() const { return t_; }
+  std::size_t dominoes() const { return initial_.size(); }
   /// Domino i's stored samples: sample indices (ascending, the first is 0) and tilts (deg).
-  const std::vector<std::uint32_t>& samplesOf(std::size_t i) const { return k_[i]; }
-  const std::vector<float>& valuesOf(std::size_t i) const { return deg_[i]; }
-  std::size_t dominoes() const { return k_.size(); }
+  std::vector<std::uint32_t> samplesOf(std::size_t i) const;
+  std::vector<float> valuesOf(std::size_t i) const;
   /// Stored values in all (the cost of the series).
   std::size_t stored() const { return stored_; }
-  /// The dense row of sample k (the tilt of every domino), O(count * log).
+  /// The dense row of sample k (the tilt of every domino).
   std::vector<float> row(std::size_t k) const;
 
  private:
+  struct Track {
+    std::vector<std::uint32_t> runs;  ///< (first sample, count) of each run of samples
+    std::vector<float> deg;
+  };
   void mark(int i) {
     if (mark_[i] == round_) return;
     mark_[i] = round_;
     noted_.push_back(i);
   }
+  void store(int i, std::uint32_t k, float deg);
+
   std::vector<double> t_;
-  std::vector<std::vector<std::uint32_t>> k_;
-  std::vector<std::vector<float>> deg_;
+  std::vector<float> initial_;          ///< every domino at sample 0
+  std::vector<std::int32_t> track_of_;  ///< per domino: its track, or -1 (never moved)
+  std::vector<Track> tracks_;
   std::vector<std::uint32_t> mark_;
   std::vector<int> noted_;
   std::uint32_t round_ = 1;
@@ -86,10 +95,7 @@ template <class F>
 void TiltSeries::sample(double t, const std::vector<int>& awake_now, F&& tilt_deg) {
   const auto k = static_cast<std::uint32_t>(t_.size());
   t_.push_back(t);
-  for (const int i : noted_) {
-    k_[i].push_back(k);
-    deg_[i].push_back(static_cast<float>(tilt_deg(i)));
-  }
+  for (const int i : noted_) store(i, k, static_cast<float>(tilt_deg(i)));
   stored_ += noted_.size();
   noted_.clear();
   ++round_;
