@@ -47,6 +47,35 @@ BENCHMARK(BM_PaperSceneStep)
     ->ArgNames({"sleep", "integrator"})
     ->Unit(benchmark::kMicrosecond);
 
+// One step of a row of N dominoes (s = 1.8, [7 7 7]), averaged over the first second, in
+// which the wave runs through ~45 dominoes whatever N is: a step costs what its awake
+// bodies cost, so the time per step should not grow with N (building the world is not
+// timed). sleep:0 integrates every body every step, for comparison.
+void BM_RowStep(benchmark::State& state) {
+  SimConfig cfg = paperConfig();
+  cfg.scene.count = static_cast<int>(state.range(0));
+  cfg.solver.sleep = state.range(1) != 0;
+  const std::uint64_t steps = static_cast<std::uint64_t>(std::llround(1.0 / cfg.solver.dt));
+  auto world = std::make_unique<World>(cfg);
+  for (auto _ : state) {
+    if (world->state().steps >= steps) {
+      state.PauseTiming();
+      world = std::make_unique<World>(cfg);
+      state.ResumeTiming();
+    }
+    world->step();
+    world->clearEvents();
+  }
+  state.counters["real_time_factor"] = benchmark::Counter(
+      cfg.solver.dt * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["awake"] = world->stats().awake;
+}
+BENCHMARK(BM_RowStep)
+    ->ArgsProduct({{30, 3000, 100000}, {1}})
+    ->Args({3000, 0})
+    ->ArgNames({"count", "sleep"})
+    ->Unit(benchmark::kMicrosecond);
+
 // A whole paper-scene wave (1.5 s simulated), the number the real-time factor comes from.
 void BM_PaperSceneWave(benchmark::State& state) {
   SimConfig cfg = paperConfig();

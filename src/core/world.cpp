@@ -453,7 +453,8 @@ bool World::checkFinite() {
 // user actions and read-outs
 
 void World::push(std::size_t i, double omega) {
-  if (i < bodyCount() && !rest_.empty() && rest_of_[i] >= 0) materialize(static_cast<int>(i));
+  if (i >= bodyCount()) throw std::invalid_argument("push: no body " + std::to_string(i));
+  if (!rest_.empty() && rest_of_[i] >= 0) materialize(static_cast<int>(i));
   const auto vw = edgeRotationVelocity(m_.shapes[m_.shape[i]], st_.x[i], st_.q[i], omega);
   setBodyState(i, st_.x[i], st_.q[i], vw.first, vw.second);
 }

@@ -120,6 +120,7 @@ void World::advanceRestGroups() {
     RestGroup& g = *rest_[index];
     World& G = *g.ghost;
     const bool ok = G.step();
+    G.clearEvents();
     const bool moved = G.st_.x[0] != g.x0 || G.st_.q[0].coeffs() != g.q0.coeffs();
     if (ok && G.st_.awake[0] && !moved) {
       any_left = true;
