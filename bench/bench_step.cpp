@@ -22,11 +22,10 @@ SimConfig paperConfig() {
 // One step of the paper scene (30 dominoes, s = 1.8, [7 7 7], dt = 5e-5 s), averaged over a
 // whole wave: the world is stepped from t = 0 to t_end and rebuilt, so every phase (all
 // standing, the front moving, the row at rest) is in the mean.
-void BM_PaperSceneStep(benchmark::State& state) {
-  SimConfig cfg = paperConfig();
-  cfg.solver.sleep = state.range(0) != 0;
-  cfg.solver.integrator = static_cast<IntegratorType>(state.range(1));
-  const auto steps = static_cast<std::uint64_t>(std::llround(cfg.run.t_end / cfg.solver.dt));
+// Steps a world of cfg from t = 0 to t_end, rebuilding it (untimed) whenever it gets there,
+// so that the mean covers every phase of the wave.
+void stepThroughWaves(benchmark::State& state, const SimConfig& cfg, double t_end) {
+  const auto steps = static_cast<std::uint64_t>(std::llround(t_end / cfg.solver.dt));
   auto world = std::make_unique<World>(cfg);
   for (auto _ : state) {
     if (world->state().steps >= steps) {
@@ -39,6 +38,14 @@ void BM_PaperSceneStep(benchmark::State& state) {
   }
   state.counters["real_time_factor"] = benchmark::Counter(
       cfg.solver.dt * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["awake"] = world->stats().awake;
+}
+
+void BM_PaperSceneStep(benchmark::State& state) {
+  SimConfig cfg = paperConfig();
+  cfg.solver.sleep = state.range(0) != 0;
+  cfg.solver.integrator = static_cast<IntegratorType>(state.range(1));
+  stepThroughWaves(state, cfg, cfg.run.t_end);
 }
 BENCHMARK(BM_PaperSceneStep)
     ->ArgsProduct({{0, 1}, {static_cast<int>(IntegratorType::kAB3),
@@ -55,20 +62,7 @@ void BM_RowStep(benchmark::State& state) {
   SimConfig cfg = paperConfig();
   cfg.scene.count = static_cast<int>(state.range(0));
   cfg.solver.sleep = state.range(1) != 0;
-  const std::uint64_t steps = static_cast<std::uint64_t>(std::llround(1.0 / cfg.solver.dt));
-  auto world = std::make_unique<World>(cfg);
-  for (auto _ : state) {
-    if (world->state().steps >= steps) {
-      state.PauseTiming();
-      world = std::make_unique<World>(cfg);
-      state.ResumeTiming();
-    }
-    world->step();
-    world->clearEvents();
-  }
-  state.counters["real_time_factor"] = benchmark::Counter(
-      cfg.solver.dt * state.iterations(), benchmark::Counter::kIsRate);
-  state.counters["awake"] = world->stats().awake;
+  stepThroughWaves(state, cfg, 1.0);
 }
 BENCHMARK(BM_RowStep)
     ->ArgsProduct({{30, 3000, 100000}, {1}})
