@@ -1,13 +1,32 @@
 #include "domino_sim/core/narrow_phase.h"
 
+#include <cmath>
+
 namespace domino_sim {
 namespace core {
+
+namespace {
+
+// The whole metres of p, towards zero: (0, 0, 0) within a metre of the origin.
+Vec3 wholeMetres(const Vec3& p) {
+  return Vec3(std::trunc(p.x()), std::trunc(p.y()), std::trunc(p.z()));
+}
+
+}  // namespace
 
 void solvePair(const Model& m, int a, int b, const SimState& st, const BodyWork& bw,
                std::uint64_t eval, PairContact& c, WorldStats& stats) {
   c.solved = eval;
   ++stats.pair_tests;
-  const Pose pa{st.x[a], bw.R[a]}, pb{st.x[b], bw.R[b]};
+  // The midway solve evaluates the shapes at o + L z - x: far from the origin the large
+  // coordinates eat its last bits (731 m away, 1 solve in 10^4 fails; at 1.5 km a row blows
+  // up). So a pair is solved in a frame moved by the whole metres of body a's position, in
+  // which every coordinate is below a metre and a step (sum and difference of close numbers)
+  // is exact. Within a metre of the origin the frame is the world's and nothing changes.
+  const Vec3 shift = wholeMetres(st.x[a]);
+  const bool moved = shift != Vec3::Zero();
+  const Pose pa{moved ? Vec3(st.x[a] - shift) : st.x[a], bw.R[a]};
+  const Pose pb{moved ? Vec3(st.x[b] - shift) : st.x[b], bw.R[b]};
   const Superquadric& A = m.shapeOf(a);
   const Superquadric& B = m.shapeOf(b);
   if (!boxesOverlap(A.half(), pa, B.half(), pb, m.box_margin)) {
@@ -17,7 +36,13 @@ void solvePair(const Model& m, int a, int b, const SimState& st, const BodyWork&
   }
   c.near = true;
   SolveInfo info;
+  if (moved)
+    for (int k = 0; k < c.hist.count; ++k) c.hist.x[k] -= shift;
   c.state.geom = pairContact(A, pa, B, pb, c.hist, &info);
+  if (moved) {
+    for (int k = 0; k < c.hist.count; ++k) c.hist.x[k] += shift;
+    c.state.geom.point += shift;
+  }
   ++stats.pair_solves;
   stats.newton_iterations += info.iterations;
   if (info.cold) ++stats.cold_starts;
