@@ -47,6 +47,9 @@ wake_overlap: 2.0e-7   # a sleeper wakes when a contact with an awake body chang
 max_overlap_ratio: 0.5 # blow-up bound: overlap / smallest half length (-); (0, 1]
 
 # --- batch runs ----------------------------------------------------------------------
-t_end: 1.5             # simulated time of a domino_run (s); (0, 1e6]
+t_end: 1.5             # simulated time of a domino_run; auto: until the wave has ended (s); (0, 1e6] or auto
+t_end_max: 10000.0     # the longest run of t_end=auto (s); (0, 1e6]
+end_quiet_time: 0.5    # the wave has ended once the last domino is hit or none has been for this long, and nothing moves faster than end_speed (s); (0, 1000]
+end_speed: 0.01        # ... faster than this: speed, or spin times radius (m/s); (0, 10]
 sample_dt: 0.001       # interval of the tilt time series in the JSON; 0 = none (s); [0, 10]
 tilt_dense_max_count: 1000  # the JSON has the dense tilt matrix tilt.deg only up to this many dominoes (-); [0, 100000]

@@ -15,7 +15,25 @@ bool recordFirstContact(WaveMetrics& m, int a, int b, double t, double dt, doubl
   m.contact_heights[a] = point.z();
   m.contact_speeds[a] = -vn;
   m.front = std::max(m.front, b + 1);
+  m.last_hit_time = std::isnan(m.last_hit_time) ? tc : std::max(m.last_hit_time, tc);
   return true;
+}
+
+const char* toString(WaveEnd e) {
+  switch (e) {
+    case WaveEnd::kRunning: return "running";
+    case WaveEnd::kLastDomino: return "last_domino";
+    case WaveEnd::kStopped: return "stopped";
+  }
+  return "?";
+}
+
+WaveEnd waveEnd(const WaveMetrics& m, int count, double t, double since, double max_speed,
+                double quiet_time, double speed_limit) {
+  if (!(max_speed <= speed_limit)) return WaveEnd::kRunning;
+  if (m.front >= count) return WaveEnd::kLastDomino;
+  const double last = std::isnan(m.last_hit_time) ? since : std::max(since, m.last_hit_time);
+  return t - last >= quiet_time ? WaveEnd::kStopped : WaveEnd::kRunning;
 }
 
 std::vector<double> waveSpeeds(const std::vector<double>& t, double pitch) {

@@ -77,7 +77,14 @@ std::string trim(const std::string& s) {
 
 // "; allowed (0, 10] m" (no unit for "-")
 std::string allowed(const ParamInfo& p) {
-  return "allowed " + p.range + (p.unit == "-" || p.unit.empty() ? "" : " " + p.unit);
+  const std::string unit = p.unit == "-" || p.unit.empty() ? "" : " " + p.unit;
+  if (p.type == ParamType::kDouble && !p.choices.empty()) {
+    // a number with a unit, or a word: "(0, 1e6] s or auto"
+    std::string words;
+    for (const std::string& w : p.choices) words += " or " + w;
+    return "allowed " + p.bounds.text() + unit + words;
+  }
+  return "allowed " + p.range + unit;
 }
 
 // the value as a message shows it: text quoted, numbers plain
@@ -96,7 +103,9 @@ bool asNumber(const ParamValue& v, double* out) {
 
 // one number of a double or list key against the bounds
 std::string checkNumber(const ParamInfo& p, double x, const std::string& range_text) {
-  const std::string unit = p.unit == "-" || p.unit.empty() ? "" : " " + p.unit;
+  std::string unit = p.unit == "-" || p.unit.empty() ? "" : " " + p.unit;
+  if (p.type == ParamType::kDouble)
+    for (const std::string& w : p.choices) unit += " or " + w;  // "(0, 1e6] s or auto"
   if (!std::isfinite(x)) return p.key + ": " + formatNumber(x) + " is not a finite number; allowed " + range_text + unit;
   if (!p.bounds.contains(x)) return p.key + ": " + formatNumber(x) + " is out of range; allowed " + range_text + unit;
   return "";
@@ -120,9 +129,15 @@ std::string parseDouble(const ParamInfo& p, const std::string& text, double* out
 std::string checkParam(const ParamInfo& p, const ParamValue& v, ParamValue* out) {
   switch (p.type) {
     case ParamType::kDouble: {
+      if (std::holds_alternative<std::string>(v))
+        for (const std::string& word : p.choices)
+          if (word == std::get<std::string>(v)) {
+            *out = v;
+            return "";
+          }
       double x;
       if (!asNumber(v, &x)) return p.key + ": " + shown(v) + " is not a number; " + allowed(p);
-      const std::string err = checkNumber(p, x, p.range);
+      const std::string err = checkNumber(p, x, p.bounds.text());
       if (err.empty()) *out = x;
       return err;
     }
@@ -193,6 +208,11 @@ std::string parseParam(const ParamInfo& p, const std::string& text, ParamValue* 
   const std::string t = trim(text);
   switch (p.type) {
     case ParamType::kDouble: {
+      for (const std::string& word : p.choices)
+        if (t == word) {
+          *out = t;
+          return "";
+        }
       double v;
       const std::string err = parseDouble(p, t, &v);
       if (err.empty()) *out = v;

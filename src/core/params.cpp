@@ -170,8 +170,23 @@ ParamTable<SimConfig> buildTable() {
            "bounding boxes overlap; ignored");
   // run control
   t.group("run");
-  t.real("t_end", "s", B::openLo(0.0, 1e6), 1.5, "simulated time of a batch run",
-         [](auto& c) -> auto& { return c.run.t_end; });
+  t.realOrWord(
+      "t_end", "s", B::openLo(0.0, 1e6), 1.5, "auto",
+      "simulated time of a batch run; auto: until the wave has ended (at most t_end_max)",
+      [](const SimConfig& c) { return c.run.t_end_auto ? ParamValue(std::string("auto")) : ParamValue(c.run.t_end); },
+      [](SimConfig& c, const ParamValue& v) {
+        c.run.t_end_auto = std::holds_alternative<std::string>(v);
+        if (!c.run.t_end_auto) c.run.t_end = std::get<double>(v);
+      });
+  t.real("t_end_max", "s", B::openLo(0.0, 1e6), 1e4, "the longest run of t_end=auto",
+         [](auto& c) -> auto& { return c.run.t_end_max; });
+  t.real("end_quiet_time", "s", B::openLo(0.0, 1000.0), 0.5,
+         "the wave has ended once the last domino is hit, or no new one has been for this long, "
+         "and nothing moves faster than end_speed",
+         [](auto& c) -> auto& { return c.run.end_quiet_time; });
+  t.real("end_speed", "m/s", B::openLo(0.0, 10.0), 0.01,
+         "the wave has not ended while a body moves faster than this (speed, or spin times radius)",
+         [](auto& c) -> auto& { return c.run.end_speed; });
   t.real("sample_dt", "s", B::closed(0.0, 10.0), 1e-3,
          "interval of the recorded tilt time series (0: none)",
          [](auto& c) -> auto& { return c.run.sample_dt; });

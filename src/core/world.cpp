@@ -518,6 +518,14 @@ double World::kineticEnergy() const {
   return e;
 }
 
+double World::maxSpeed() const {
+  // sleeping and resting bodies have zero velocities
+  double v = 0.0;
+  for (const int i : awake_.list())
+    v = std::max({v, st_.v[i].norm(), st_.w[i].norm() * m_.radius[m_.shape[i]]});
+  return v;
+}
+
 double World::potentialEnergy() const {
   double e = 0.0;
   for (std::size_t i = 0; i < bodyCount(); ++i)

@@ -102,6 +102,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (!quiet) std::cout << tools::summary(r);
+  for (const std::string& w : r.warnings) std::cerr << "domino_run: warning: " << w << "\n";
   if (json_out.is_open()) {
     tools::writeJson(json_out, r);
     json_out << "\n";

@@ -47,7 +47,16 @@ RunResult runRow(const core::SimConfig& cfg) {
   world.setFloorEvents(false);
   r.pitch = world.scene().pitch;
   const double dt = cfg.solver.dt;
-  const auto steps = static_cast<std::uint64_t>(std::llround(cfg.run.t_end / dt));
+  const bool until_end = cfg.run.t_end_auto;
+  const double t_stop = until_end ? cfg.run.t_end_max : cfg.run.t_end;
+  const auto steps = static_cast<std::uint64_t>(std::llround(t_stop / dt));
+  // the wave's end is looked at every millisecond (a look costs one pass over the awake bodies)
+  const std::uint64_t end_every = std::max<std::uint64_t>(1, std::llround(1e-3 / dt));
+  const int count = static_cast<int>(world.bodyCount());
+  auto ended = [&]() {
+    return core::waveEnd(world.metrics(), count, world.time(), 0.0, world.maxSpeed(),
+                         cfg.run.end_quiet_time, cfg.run.end_speed);
+  };
   const std::uint64_t sample_every =
       cfg.run.sample_dt > 0.0 ? std::max<std::uint64_t>(1, std::llround(cfg.run.sample_dt / dt)) : 0;
   const std::size_t n = world.bodyCount();
@@ -64,11 +73,19 @@ RunResult runRow(const core::SimConfig& cfg) {
     if (!world.step()) break;
     r.contact_events += world.events().size();
     world.clearEvents();
-    if (!sample_every) continue;
-    if (world.state().steps % sample_every == 0)
-      r.tilt.sample(world.time(), world.awakeBodies(), tilt_deg);
-    else
-      r.tilt.noteAwake(world.awakeBodies());
+    if (sample_every) {
+      if (world.state().steps % sample_every == 0)
+        r.tilt.sample(world.time(), world.awakeBodies(), tilt_deg);
+      else
+        r.tilt.noteAwake(world.awakeBodies());
+    }
+    if (world.state().steps % end_every == 0 && std::isnan(r.end_time)) {
+      r.first_end = ended();
+      if (r.first_end != core::WaveEnd::kRunning) {
+        r.end_time = world.time();
+        if (until_end) break;
+      }
+    }
   }
   r.cpu_s = cpuSeconds() - c0;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
@@ -81,6 +98,16 @@ RunResult runRow(const core::SimConfig& cfg) {
   r.stats = world.stats();
   r.speeds = core::waveSpeeds(r.metrics.contact_times, r.pitch);
   r.v_inf = core::intrinsicSpeed(r.speeds);
+  r.end_at_stop = ended();
+  if (r.ok && r.end_at_stop == core::WaveEnd::kRunning) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "the wave had not ended at t = %.6g s (front at domino %d of %d, fastest body "
+                  "%.3g m/s)%s",
+                  r.sim_time, r.metrics.front, count, world.maxSpeed(),
+                  until_end ? "; t_end_max stopped it" : "; t_end=auto runs until it has");
+    r.warnings.push_back(buf);
+  }
   return r;
 }
 
@@ -94,6 +121,10 @@ nlohmann::json toJson(const RunResult& r) {
   j["contact_heights"] = array(r.metrics.contact_heights);
   j["contact_speeds"] = array(r.metrics.contact_speeds);
   j["front"] = r.metrics.front;
+  j["wave_end"] = {{"ended", r.end_at_stop != core::WaveEnd::kRunning},
+                   {"reason", core::toString(r.end_at_stop)},
+                   {"time", numberOrNull(r.end_time)}};
+  j["warnings"] = r.warnings;
   j["pitch"] = r.pitch;
   j["steps"] = r.steps;
   j["sim_time"] = r.sim_time;
@@ -204,6 +235,11 @@ std::string summary(const RunResult& r) {
     if (std::isfinite(h)) hsum += h, ++hn;
   if (hn) out += "mean first-contact height = " + fmt("%.2f", 1e3 * hsum / hn) + " mm = " +
                  fmt("%.3f", hsum / hn / c.domino.height) + " H\n";
+  if (r.end_at_stop != core::WaveEnd::kRunning && std::isfinite(r.end_time))
+    out += std::string("the wave ended at t = ") + fmt("%.3f", r.end_time) + " s (" +
+           (r.end_at_stop == core::WaveEnd::kLastDomino ? "the last domino was hit"
+                                                        : "no new domino was hit") +
+           " and nothing moves)\n";
   out += "simulated " + fmt("%.3f", r.sim_time) + " s in " + std::to_string(r.steps) +
          " steps: wall " + fmt("%.3f", r.wall_s) + " s, real-time factor " +
          fmt("%.2f", r.wall_s > 0 ? r.sim_time / r.wall_s : 0.0) + "\n";

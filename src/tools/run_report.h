@@ -28,9 +28,17 @@ struct RunResult {
   std::uint64_t contact_events = 0;
   /// tilt of every domino every sample_dt, stored only while a domino moves
   core::TiltSeries tilt;
+  /// the wave's end: first seen at end_time (NaN if never), and whether it had ended when
+  /// the run stopped
+  core::WaveEnd first_end = core::WaveEnd::kRunning;
+  double end_time = core::kNoValue;
+  core::WaveEnd end_at_stop = core::WaveEnd::kRunning;
+  /// warnings for the user (the wave had not ended at t_end, ...)
+  std::vector<std::string> warnings;
 };
 
-/// Run cfg.run.t_end of the paper row built from cfg.
+/// Run cfg.run.t_end (or, with t_end=auto, until the wave has ended) of the row built
+/// from cfg.
 RunResult runRow(const core::SimConfig& cfg);
 
 /// The report as JSON, without the tilt series (small whatever the count).

@@ -79,3 +79,45 @@ TEST(TiltSeries, StoresOnlyMovingDominoesAndRebuildsEveryRow) {
   EXPECT_EQ(k.front(), 0u);
   EXPECT_TRUE(std::is_sorted(k.begin(), k.end()));
 }
+
+TEST(WaveEnd, LastDominoOrQuietTimeAndNothingMoving) {
+  WaveMetrics m;
+  m.front = 1;
+  // nothing hit yet: the quiet time counts from when the row was set off
+  EXPECT_EQ(waveEnd(m, 30, 0.4, 0.0, 0.0, 0.5, 0.01), WaveEnd::kRunning);
+  EXPECT_EQ(waveEnd(m, 30, 0.5, 0.0, 0.0, 0.5, 0.01), WaveEnd::kStopped);
+  EXPECT_EQ(waveEnd(m, 30, 0.5, 0.2, 0.0, 0.5, 0.01), WaveEnd::kRunning);  // pushed at 0.2 s
+  // a domino hit at 0.3 s restarts the quiet time
+  m.front = 12;
+  m.last_hit_time = 0.3;
+  EXPECT_EQ(waveEnd(m, 30, 0.7, 0.0, 0.0, 0.5, 0.01), WaveEnd::kRunning);
+  EXPECT_EQ(waveEnd(m, 30, 0.8, 0.0, 0.0, 0.5, 0.01), WaveEnd::kStopped);
+  // a body faster than the limit keeps the wave running, however long ago the last hit
+  EXPECT_EQ(waveEnd(m, 30, 9.0, 0.0, 0.02, 0.5, 0.01), WaveEnd::kRunning);
+  // the creep of a flat domino (~1e-3 m/s) does not
+  EXPECT_EQ(waveEnd(m, 30, 9.0, 0.0, 1e-3, 0.5, 0.01), WaveEnd::kStopped);
+  // NaN speed (a blow-up) never counts as ended
+  EXPECT_EQ(waveEnd(m, 30, 9.0, 0.0, std::nan(""), 0.5, 0.01), WaveEnd::kRunning);
+  // the last domino hit: ended as soon as nothing moves
+  m.front = 30;
+  m.last_hit_time = 0.71;
+  EXPECT_EQ(waveEnd(m, 30, 0.72, 0.0, 0.3, 0.5, 0.01), WaveEnd::kRunning);
+  EXPECT_EQ(waveEnd(m, 30, 0.72, 0.0, 0.005, 0.5, 0.01), WaveEnd::kLastDomino);
+  EXPECT_STREQ(toString(WaveEnd::kLastDomino), "last_domino");
+  EXPECT_STREQ(toString(WaveEnd::kStopped), "stopped");
+  EXPECT_STREQ(toString(WaveEnd::kRunning), "running");
+}
+
+TEST(WaveEnd, LastHitTimeIsTheLatestFirstContact) {
+  WaveMetrics m;
+  m.contact_times.assign(4, kNoValue);
+  m.contact_heights.assign(4, kNoValue);
+  m.contact_speeds.assign(4, kNoValue);
+  EXPECT_TRUE(std::isnan(m.last_hit_time));
+  // overlap 1e-6 now, -1e-6 one step earlier: the onset is half a step back
+  ASSERT_TRUE(recordFirstContact(m, 0, 1, 0.10, 5e-5, 1e-6, {0, 0, 0.04}, -0.5, true, -1e-6));
+  EXPECT_NEAR(m.last_hit_time, 0.10 - 2.5e-5, 1e-12);
+  ASSERT_TRUE(recordFirstContact(m, 1, 2, 0.13, 5e-5, 1e-6, {0, 0, 0.04}, -0.5, false, 0.0));
+  EXPECT_NEAR(m.last_hit_time, 0.13, 1e-12);
+  EXPECT_EQ(m.front, 3);
+}

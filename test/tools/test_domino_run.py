@@ -114,6 +114,68 @@ class DominoRunCli(unittest.TestCase):
             self.assertEqual(params["seed"], 1)
             self.assertEqual(params["box_margin"], 2e-4)
 
+    def test_t_end_auto_runs_until_the_wave_has_ended(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "r.json")
+            p = run("count=20", "t_end=auto", "--json", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            j = json.load(open(out))
+            self.assertEqual(j["params"]["t_end"], "auto")
+            self.assertEqual(j["wave_end"]["reason"], "last_domino")
+            self.assertTrue(j["wave_end"]["ended"])
+            last_hit = j["contact_times"][-1]
+            # stopped after the last hit, once nothing moves (the last domino takes ~0.2 s to land)
+            self.assertGreater(j["sim_time"], last_hit + 0.05)
+            self.assertLess(j["sim_time"], last_hit + 1.0)
+            self.assertAlmostEqual(j["wave_end"]["time"], j["sim_time"], places=9)
+            self.assertEqual(j["warnings"], [])
+            self.assertIn("the wave ended at t =", p.stdout)
+            # a push too weak to topple the first domino: the wave has stopped after the quiet time
+            p = run("count=20", "t_end=auto", "omega0=1", "end_quiet_time=0.3", "--json", out,
+                    "--quiet")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            j = json.load(open(out))
+            self.assertEqual(j["wave_end"]["reason"], "stopped")
+            self.assertEqual(j["front"], 1)
+            self.assertGreaterEqual(j["sim_time"], 0.3)
+            self.assertLess(j["sim_time"], 2.0)
+            # the cap
+            p = run("count=100", "t_end=auto", "t_end_max=0.5", "--json", out, "--quiet")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            j = json.load(open(out))
+            self.assertAlmostEqual(j["sim_time"], 0.5, places=9)
+            self.assertFalse(j["wave_end"]["ended"])
+            self.assertIn("t_end_max stopped it", p.stderr)
+
+    def test_warns_when_the_wave_had_not_ended_at_t_end(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "r.json")
+            p = run("count=100", "t_end=1.5", "--json", out, "--quiet")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            j = json.load(open(out))
+            self.assertFalse(j["wave_end"]["ended"])
+            self.assertEqual(j["wave_end"]["reason"], "running")
+            self.assertIsNone(j["wave_end"]["time"])
+            self.assertLess(j["front"], 100)
+            self.assertEqual(len(j["warnings"]), 1)
+            self.assertIn("had not ended at t = 1.5 s", j["warnings"][0])
+            self.assertIn("front at domino %d of 100" % j["front"], j["warnings"][0])
+            self.assertIn("warning: the wave had not ended", p.stderr)
+            # a wave that has ended by t_end: no warning
+            p = run("count=20", "t_end=1.5", "--json", out, "--quiet")
+            self.assertEqual(json.load(open(out))["warnings"], [])
+            self.assertNotIn("warning", p.stderr)
+
+    def test_t_end_words_are_checked(self):
+        p = run("t_end=soon")
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("t_end", p.stderr)
+        self.assertIn("soon", p.stderr)
+        self.assertIn("auto", p.stderr)
+        p = run("t_end_max=0")
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("t_end_max", p.stderr)
+
     def test_list_json_and_markdown(self):
         p = run("--list-json")
         self.assertEqual(p.returncode, 0)

@@ -110,6 +110,13 @@ struct RunSpec {
   RunSpec();  ///< the table's defaults (as SimConfig().run)
   explicit RunSpec(Unset) {}
   double t_end{};      ///< simulated time of a batch run (s)
+  /// t_end=auto: run until the wave has ended (wave end: metrics.h), at most t_end_max
+  bool t_end_auto{};
+  double t_end_max{};  ///< the cap of t_end=auto (s)
+  /// the wave has ended once the last domino is hit, or no new one has been for end_quiet_time
+  /// (s), and no body moves faster than end_speed (m/s; speed, or spin times radius)
+  double end_quiet_time{};
+  double end_speed{};
   double sample_dt{};  ///< interval of the tilt time series (s); 0 = no series
   /// the batch tool's JSON has the dense tilt matrix tilt.deg only up to this many dominoes (-)
   int tilt_dense_max_count{};

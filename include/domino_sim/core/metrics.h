@@ -23,7 +23,26 @@ struct WaveMetrics {
   /// normal approach speed at that first contact (m/s). Size N-1.
   std::vector<double> contact_speeds;
   int front = 0;  ///< highest 1-based domino index that has been hit (1 before any contact)
+  /// time of the latest first contact of neighbours (s); NaN before the first
+  double last_hit_time = kNoValue;
 };
+
+/// Why a wave has ended.
+enum class WaveEnd : std::uint8_t {
+  kRunning,     ///< not ended
+  kLastDomino,  ///< the last domino has been hit, and nothing moves any more
+  kStopped,     ///< no new domino has been hit for the quiet time, and nothing moves any more
+};
+/// "running", "last_domino", "stopped".
+const char* toString(WaveEnd e);
+
+/// Whether the wave of a row of `count` dominoes has ended at time t (s): the last domino has
+/// been hit, or none has been hit for quiet_time since the later of `since` (when it was set
+/// off) and the latest first contact; and no body moves faster than speed_limit (max_speed:
+/// the largest speed, or spin times radius, of any body, m/s). The creep of a domino lying on
+/// a flat face (~1e-3 m/s, see doc/accuracy.md) does not keep a wave from ending.
+WaveEnd waveEnd(const WaveMetrics& m, int count, double t, double since, double max_speed,
+                double quiet_time, double speed_limit);
 
 /// Record the first contact of dominoes a and a+1 (0-based a, b = a + 1) at time t when it
 /// is the first: the onset time is interpolated to where the overlap crossed zero, from the

@@ -52,7 +52,7 @@ struct ParamInfo {
   std::string group;       ///< section of the table (scene, domino, contact, solver, run, ...)
   ParamValue def;          ///< default, of the key's type
   ParamBounds bounds;      ///< kDouble, kInt, and each element of a kVector
-  std::vector<std::string> choices;  ///< kEnum: the allowed names
+  std::vector<std::string> choices;  ///< kEnum: the allowed names; kDouble: words allowed besides numbers ("auto")
   std::vector<std::size_t> sizes;    ///< kVector: the allowed lengths
   /// sets other fields (restitution sets eta_n and eta_t): not checked by validate, not applied
   /// as a default, not a line of its own in the YAML files
@@ -118,6 +118,18 @@ class ParamTable {
     p.range = b.text();
     return add(std::move(p), [ref](const Config& c) { return ParamValue(static_cast<double>(ref(c))); },
                [ref](Config& c, const ParamValue& v) { ref(c) = std::get<double>(v); });
+  }
+
+  /// A double field that also takes a word (e.g. t_end=auto): put(cfg, nullopt-or-number).
+  template <typename Get, typename Put>
+  ParamTable& realOrWord(const std::string& key, const std::string& unit, ParamBounds b, double def,
+                         const std::string& word, const std::string& doc, Get get, Put put) {
+    ParamInfo p = info(key, ParamType::kDouble, unit, doc, def);
+    p.bounds = b;
+    p.choices = {word};
+    p.range = b.text() + " or " + word;
+    return add(std::move(p), [get](const Config& c) { return get(c); },
+               [put](Config& c, const ParamValue& v) { put(c, v); });
   }
 
   template <typename Ref>

@@ -93,6 +93,8 @@ class World {
   /// Tilt of body i: angle between its z axis and the vertical (rad).
   double tilt(std::size_t i) const;
   double kineticEnergy() const;
+  /// The largest speed, or spin times bounding radius, of any body (m/s); 0 when all rest.
+  double maxSpeed() const;
   /// Gravitational potential energy sum m g z (J).
   double potentialEnergy() const;
   /// Mass properties of body i.
