@@ -39,6 +39,7 @@ add_library(domino_sim_core
   src/core/contact.cpp
   src/core/contact_cache.cpp
   src/core/contact_state.cpp
+  src/core/episode_runner.cpp
   src/core/force.cpp
   src/core/forces.cpp
   src/core/integrator.cpp
@@ -105,7 +106,7 @@ if(CATKIN_ENABLE_TESTING)
   # core tests: plain gtest, no ROS master
   foreach(t superquadric contact force world param_table params metrics scene mesh alloc golden
           model broad_phase contact_cache narrow_phase forces contact_state integrator sleep
-          world_rest)
+          world_rest episode_runner)
     catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp test/core/sim_test_context.cpp)
     target_include_directories(test_core_${t} PRIVATE test/core)
     target_link_libraries(test_core_${t} domino_sim_core ${GTEST_MAIN_LIBRARIES})
@@ -114,7 +115,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # the ROS node: rostests, each on rostest's own master (loopback only, see scripts/ros_env.sh)
   find_package(rostest REQUIRED)
-  foreach(t api wave restart pause bag bad_params blowup)
+  foreach(t api wave restart pause bag bad_params blowup finish)
     add_rostest(test/ros/${t}.test DEPENDENCIES domino_sim_node)
   endforeach()
   add_test(NAME test_bag_sigint COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/test_bag_sigint.sh)

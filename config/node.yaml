@@ -18,4 +18,3 @@ record: false              # record a bag from the start; see also the ~record s
 bag: domino_sim.bag        # bag path; relative paths are relative to the node's working directory (-); a writable file path
 shutdown_on_finish: false  # exit once the wave has finished (-); true|false
 clock_start: 1.0           # ROS time of the first episode's start (s); (0, 1e9]
-finish_energy: 1.0e-8      # without sleeping, finished once the kinetic energy stays below this for sleep_time (J); (0, 1]

@@ -17,3 +17,6 @@ float64 spacing_ratio       # lambda / T of this episode
 float64[] squareness        # [m, n, p] of this episode
 float64 v_inf               # mean speed over dominoes 15..N-2 once known (m/s); 0 before
 float64 pitch                # lambda + T: distance between neighbouring dominoes (m)
+string end_reason           # running; last_domino (the last domino was hit) or stopped (none hit for end_quiet_time), once nothing moves faster than end_speed
+float64 end_time            # sim_time at which the wave was found to have ended (s); 0 while running
+bool pushed                 # domino 1 has been set off in this episode (auto_push, or ~push)

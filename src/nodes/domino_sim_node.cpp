@@ -5,10 +5,16 @@
 
 #include "domino_sim/ros_bridge/sim_node.h"
 
+namespace {
+void onSignal(int) { domino_sim::ros_bridge::SimNode::requestStopFromSignal(); }
+}  // namespace
+
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "domino_sim");
-  // roslaunch escalates to SIGTERM: shut down cleanly then too, so a bag is closed
-  std::signal(SIGTERM, [](int) { ros::requestShutdown(); });
+  // SIGINT (Ctrl-C, roslaunch) and SIGTERM (roslaunch's escalation, kill): the node's next
+  // tick closes the bag and puts the parameter server back as it found it, then shuts down
+  ros::init(argc, argv, "domino_sim", ros::init_options::NoSigintHandler);
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
   domino_sim::ros_bridge::SimNode node(ros::NodeHandle(), ros::NodeHandle("~"));
   ros::spin();
   return 0;

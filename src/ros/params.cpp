@@ -54,9 +54,10 @@ core::ParamTable<NodeOptions> buildTable() {
             [](auto& o) -> auto& { return o.shutdown_on_finish; });
   t.real("clock_start", "s", B::openLo(0.0, 1e9), 1.0, "ROS time at the start of the first episode",
          [](auto& o) -> auto& { return o.clock_start; });
-  t.real("finish_energy", "J", B::openLo(0.0, 1.0), 1e-8,
-         "without sleeping, the wave has finished once the kinetic energy stays below this for sleep_time",
-         [](auto& o) -> auto& { return o.finish_energy; });
+  t.retire("finish_energy",
+           "finish_energy is no longer used and is ignored: the wave has finished when the last "
+           "domino has been hit, or none for end_quiet_time, and no body moves faster than "
+           "end_speed (config/paper.yaml)");
   return t;
 }
 

@@ -1,8 +1,11 @@
 #include "domino_sim/ros_bridge/sim_node.h"
 
+#include <dynamic_reconfigure/Config.h>
 #include <rosgraph_msgs/Clock.h>
 
+#include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <limits>
 #include <sstream>
 
@@ -14,7 +17,8 @@ namespace ros_bridge {
 namespace {
 
 constexpr double kTickPeriod = 0.005;  // wall seconds between ticks
-constexpr double kTickBudget = 0.004;  // wall seconds of stepping per tick at most
+
+volatile std::sig_atomic_t g_stop_signals = 0;
 
 std::string fmt(double v, int prec = 4) {
   std::ostringstream os;
@@ -25,13 +29,14 @@ std::string fmt(double v, int prec = 4) {
 
 std::string squarenessText(const core::SimConfig& c) { return core::getParamText(c, "squareness"); }
 
-// Set typed values in order, then check the whole config; "" or the first error.
-std::string applyAll(const std::vector<std::pair<std::string, core::ParamValue>>& kv, core::SimConfig* cfg) {
-  for (const auto& p : kv) {
-    const std::string err = core::setParam(*cfg, p.first, p.second);
-    if (!err.empty()) return err;
-  }
-  return core::validateConfig(*cfg);
+core::RunnerOptions runnerOptions(const NodeOptions& o) {
+  core::RunnerOptions r;
+  r.real_time_factor = o.real_time_factor;
+  r.frame_rate = o.tf_rate;
+  r.state_rate = o.state_rate;
+  r.refresh_period = o.tf_refresh_period;
+  r.auto_push = o.auto_push;
+  return r;
 }
 
 }  // namespace
@@ -45,10 +50,25 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       contacts_(pnh_, &bag_),
       diag_(nh_, pnh_) {
   // parameters: bad values are reported and replaced by their defaults
-  loadParams(pnh_, &cfg_, &opt_, &param_errors_, &param_warnings_);
+  core::SimConfig cfg;
+  loadParams(pnh_, &cfg, &opt_, &param_errors_, &param_warnings_);
   for (const std::string& e : param_errors_) ROS_ERROR_STREAM("domino_sim: " << e);
   for (const std::string& w : param_warnings_) ROS_WARN_STREAM("domino_sim: " << w);
   clock_ = EpisodeClock(opt_.clock_start);
+  // the reconfigure server writes its fields into the private namespace: remember what was
+  // there, so that the next launch on this master reads its own inputs only (restoreParams)
+  {
+    dynamic_reconfigure::Config msg;
+    WaveConfig::__getDefault__().__toMessage__(msg);
+    for (const auto& b : msg.bools) reconfigure_keys_.push_back(b.name);
+    for (const auto& b : msg.ints) reconfigure_keys_.push_back(b.name);
+    for (const auto& b : msg.strs) reconfigure_keys_.push_back(b.name);
+    for (const auto& b : msg.doubles) reconfigure_keys_.push_back(b.name);
+    for (const std::string& k : reconfigure_keys_) {
+      XmlRpc::XmlRpcValue v;
+      if (pnh_.getParam(k, v)) params_at_start_.emplace_back(k, v);
+    }
+  }
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 100);
   state_pub_ = pnh_.advertise<domino_sim::WaveState>("wave_state", 10, true);
@@ -67,11 +87,14 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       ROS_ERROR_STREAM("domino_sim: " << err << "; not recording");
   }
 
-  std::string err;
-  if (!startEpisode(cfg_, &err)) {
+  runner_ = std::make_unique<core::EpisodeRunner>(
+      runnerOptions(opt_), [] { return ros::WallTime::now().toSec(); },
+      static_cast<core::RunnerSink*>(this));
+  std::string err = runner_->start(cfg);
+  if (!err.empty()) {
     // the configuration passed validation, so this is a bug or an exotic scene
     ROS_ERROR_STREAM("domino_sim: " << err << "; starting the paper's default scene");
-    startEpisode(core::SimConfig(), &err);
+    runner_->start(core::SimConfig());
   }
 
   diag_.setHardwareID("domino_sim");
@@ -82,185 +105,116 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   dr_->updateConfig(currentConfig());
 
   timer_ = nh_.createWallTimer(ros::WallDuration(kTickPeriod), &SimNode::tick, this);
-  ROS_INFO_STREAM("domino_sim: " << cfg_.scene.count << " dominoes, s = " << cfg_.scene.spacing_ratio
-                  << ", squareness [" << squarenessText(cfg_) << "], real-time factor "
+  const core::SimConfig& c = runner_->config();
+  ROS_INFO_STREAM("domino_sim: " << c.scene.count << " dominoes, s = " << c.scene.spacing_ratio
+                  << ", squareness [" << squarenessText(c) << "], real-time factor "
                   << opt_.real_time_factor << (opt_.auto_push ? "" : ", waiting for ~push"));
 }
 
-core::SimConfig SimNode::sceneConfigFor(const core::SimConfig& cfg) const {
-  // without auto_push the row is built standing; ~push gives domino 1 its omega0 later
-  core::SimConfig c = cfg;
-  if (!opt_.auto_push) c.scene.omega0 = 0.0;
-  return c;
+SimNode::~SimNode() { restoreParams(); }
+
+void SimNode::restoreParams() {
+  if (reconfigure_keys_.empty()) return;
+  for (const std::string& k : reconfigure_keys_) {
+    auto it = std::find_if(params_at_start_.begin(), params_at_start_.end(),
+                           [&](const auto& p) { return p.first == k; });
+    if (it != params_at_start_.end())
+      pnh_.setParam(k, it->second);
+    else
+      pnh_.deleteParam(k);
+  }
+  reconfigure_keys_.clear();
 }
 
-bool SimNode::startEpisode(const core::SimConfig& cfg, std::string* err) {
-  std::unique_ptr<core::World> w;
-  try {
-    w = std::make_unique<core::World>(sceneConfigFor(cfg));
-  } catch (const std::exception& ex) {
-    *err = ex.what();
-    return false;
-  }
+void SimNode::requestShutdown(const char* why) {
+  // what a clean exit owes the next run: a closed bag, and the parameter server as found
+  ROS_INFO_STREAM("domino_sim: " << why << ", shutting down");
+  if (runner_) publishState();
+  bag_.close();
+  restoreParams();
+  ros::shutdown();
+}
+
+// --- what the runner emits -------------------------------------------------------------
+
+void SimNode::onEpisode(const core::World& w, std::uint32_t episode) {
   // the new episode begins after everything published so far
-  if (episode_ > 0) clock_.newEpisode(1e-3);
-  ++episode_;
-  cfg_ = cfg;
-  world_ = std::move(w);
-  world_->setFloorEvents(opt_.floor_events);
-  pushed_ = opt_.auto_push && cfg_.scene.omega0 > 0.0;
-  finished_ = false;
-  still_since_ = -1.0;
-  error_logged_ = false;
+  if (episode > 1) clock_.newEpisode(1e-3);
+  runner_->world().setFloorEvents(opt_.floor_events);
   contacts_.resetCount();
-  tf_.reset(world_->bodyCount());
+  tf_.reset(w.bodyCount());
   const ros::Time t0 = clock_.stamp(0.0);
   tf_.publishStatic(t0);
-  markers_.setScene(*world_, opt_, t0);
-  next_tf_ = next_state_ = next_refresh_ = 0.0;
-  rtf_wall_ = ros::WallTime::now();
-  rtf_sim_ = 0.0;
-  reanchor();
-  publishFrame(true);
-  publishState();
-  return true;
+  markers_.setScene(w, opt_, t0);
 }
 
-void SimNode::reanchor() {
-  wall_anchor_ = ros::WallTime::now();
-  sim_anchor_ = world_ ? world_->state().time : 0.0;
+void SimNode::onEvents(const core::World& w) {
+  contacts_.publish(w.events(), runner_ ? runner_->episode() : 1, clock_);
 }
 
-std::string SimNode::status() const {
-  if (world_->status() == core::WorldStatus::kError) return "error";
-  if (paused_) return "paused";
-  if (finished_) return "finished";
-  return "running";
+void SimNode::onFrame(const core::World& w, bool refresh_all) {
+  const double t = w.time();
+  const ros::Time stamp = clock_.stamp(t);
+  clock_.publish(clock_pub_, t, &bag_);
+  tf_.publish(w, stamp, refresh_all);
+  markers_.update(w, stamp, opt_.contact_markers);
+}
+
+void SimNode::onState(const core::World&) {
+  if (runner_) publishState();
+}
+
+void SimNode::onFinished(const core::World& w, core::WaveEnd e) {
+  const auto speeds = core::waveSpeeds(w.metrics().contact_times, w.scene().pitch);
+  const double v = core::intrinsicSpeed(speeds);
+  ROS_INFO_STREAM("domino_sim: episode " << runner_->episode() << " finished at t = " << fmt(w.time())
+                  << " s (" << core::toString(e) << "): wave reached domino " << w.metrics().front
+                  << " of " << w.bodyCount() << (std::isfinite(v) ? ", v_inf = " + fmt(v) + " m/s" : ""));
+}
+
+void SimNode::onError(const core::World& w) { ROS_ERROR_STREAM("domino_sim: " << w.errorMessage()); }
+
+void SimNode::onBehind(bool behind) {
+  if (behind) ROS_WARN_STREAM("domino_sim: cannot keep up with real_time_factor " << opt_.real_time_factor);
+}
+
+// ---------------------------------------------------------------------------------------
+
+void SimNode::requestStopFromSignal() {
+  // a second signal does not wait for the tick
+  if (g_stop_signals++ > 0) ros::requestShutdown();
 }
 
 void SimNode::tick(const ros::WallTimerEvent&) {
-  if (world_->status() == core::WorldStatus::kError || paused_) {
-    diag_.update();
+  if (g_stop_signals > 0) {
+    requestShutdown("stopped by a signal");
     return;
   }
-  const ros::WallTime now = ros::WallTime::now();
-  const double rtf = opt_.real_time_factor;
-  const double target = rtf > 0.0 ? sim_anchor_ + (now - wall_anchor_).toSec() * rtf
-                                  : std::numeric_limits<double>::infinity();
-  advance(target, now + ros::WallDuration(kTickBudget));
-  // falling behind by more than 50 ms of wall time: say so, and do not build up a debt
-  if (rtf > 0.0 && world_->state().time < target - 0.05 * rtf) {
-    if (!behind_) ROS_WARN_STREAM("domino_sim: cannot keep up with real_time_factor " << rtf);
-    behind_ = true;
-    ++behind_ticks_;
-    reanchor();
-  } else if (rtf > 0.0) {
-    behind_ = false;
-  }
-  clock_.publish(clock_pub_, world_->state().time, &bag_);
+  runner_->tick();
+  clock_.publish(clock_pub_, runner_->world().time(), &bag_);
   diag_.update();
-  if (finished_ && opt_.shutdown_on_finish) {
-    ROS_INFO("domino_sim: wave finished, shutting down (shutdown_on_finish)");
-    publishState();
-    bag_.close();
-    ros::shutdown();
-  }
+  if (runner_->status() == core::RunStatus::kFinished && opt_.shutdown_on_finish)
+    requestShutdown("wave finished (shutdown_on_finish)");
 }
 
-void SimNode::advance(double target, const ros::WallTime& deadline) {
-  const double dt = cfg_.solver.dt;
-  std::uint64_t steps = 0;
-  while (world_->state().time + 0.5 * dt < target) {
-    // step to the next publishing instant (or the target), checking the deadline
-    const double next = std::min({next_tf_, next_state_, target});
-    while (world_->state().time + 0.5 * dt < next || steps == 0) {
-      if (!world_->step()) break;
-      ++steps;
-      if ((steps & 31) == 0 && ros::WallTime::now() > deadline) break;
-    }
-    drainEvents();
-    const double t = world_->state().time;
-    if (world_->status() == core::WorldStatus::kError) {
-      if (!error_logged_) ROS_ERROR_STREAM("domino_sim: " << world_->errorMessage());
-      error_logged_ = true;
-      publishState();
-      return;
-    }
-    if (t + 0.5 * dt >= next_tf_) {
-      // every frame now and then, in simulated and in wall time (a viewer that joins late
-      // sees the standing dominoes within a second even at a low real_time_factor)
-      publishFrame(t + 0.5 * dt >= next_refresh_ || ros::WallTime::now() >= next_refresh_wall_);
-      next_tf_ += 1.0 / opt_.tf_rate;
-      if (next_tf_ <= t) next_tf_ = t + 1.0 / opt_.tf_rate;
-    }
-    if (t + 0.5 * dt >= next_state_) {
-      checkFinished();
-      publishState();
-      next_state_ += 1.0 / opt_.state_rate;
-      if (next_state_ <= t) next_state_ = t + 1.0 / opt_.state_rate;
-    }
-    if (ros::WallTime::now() > deadline) break;
-  }
-}
-
-void SimNode::drainEvents() {
-  contacts_.publish(world_->events(), episode_, clock_);
-  world_->clearEvents();
-}
-
-void SimNode::publishFrame(bool refresh_all) {
-  const double t = world_->state().time;
-  const ros::Time stamp = clock_.stamp(t);
-  clock_.publish(clock_pub_, t, &bag_);
-  tf_.publish(*world_, stamp, refresh_all);
-  markers_.update(*world_, stamp, opt_.contact_markers);
-  if (refresh_all) {
-    next_refresh_ = t + opt_.tf_refresh_period;
-    next_refresh_wall_ = ros::WallTime::now() + ros::WallDuration(opt_.tf_refresh_period);
-  }
-}
-
-void SimNode::checkFinished() {
-  if (finished_ || !pushed_) return;
-  const core::WorldStats& s = world_->stats();
-  bool done;
-  if (cfg_.solver.sleep) {
-    done = s.awake == 0;
-  } else {
-    // without sleeping: nothing has moved for sleep_time
-    const double t = world_->state().time;
-    if (world_->kineticEnergy() < opt_.finish_energy) {
-      if (still_since_ < 0.0) still_since_ = t;
-    } else {
-      still_since_ = -1.0;
-    }
-    done = still_since_ >= 0.0 && t - still_since_ >= cfg_.solver.sleep_time;
-  }
-  if (!done) return;
-  finished_ = true;
-  const auto speeds = core::waveSpeeds(world_->metrics().contact_times, world_->scene().pitch);
-  const double v = core::intrinsicSpeed(speeds);
-  ROS_INFO_STREAM("domino_sim: episode " << episode_ << " finished at t = " << fmt(world_->state().time)
-                  << " s: wave reached domino " << world_->metrics().front << " of "
-                  << world_->bodyCount() << (std::isfinite(v) ? ", v_inf = " + fmt(v) + " m/s" : ""));
+std::string SimNode::describe() const {
+  const core::SimConfig& c = runner_->config();
+  return "episode " + std::to_string(runner_->episode()) + ": " + std::to_string(c.scene.count) +
+         " dominoes, spacing_ratio " + fmt(c.scene.spacing_ratio) + ", squareness [" +
+         squarenessText(c) + "]";
 }
 
 void SimNode::publishState() {
-  const core::World& w = *world_;
-  const double t = w.state().time;
-  const ros::WallTime now = ros::WallTime::now();
-  const double dw = (now - rtf_wall_).toSec();
-  if (dw > 0.05) {
-    achieved_rtf_ = (t - rtf_sim_) / dw;
-    rtf_wall_ = now;
-    rtf_sim_ = t;
-  }
+  const core::EpisodeRunner& r = *runner_;
+  const core::World& w = r.world();
+  const core::SimConfig& cfg = r.config();
+  const double t = w.time();
   domino_sim::WaveState m;
   m.header.stamp = clock_.stamp(t);
   m.header.frame_id = "world";
-  m.episode = episode_;
+  m.episode = r.episode();
   m.sim_time = t;
-  m.real_time_factor = achieved_rtf_;
+  m.real_time_factor = r.achievedRealTimeFactor();
   m.front = w.metrics().front;
   const auto speeds = core::waveSpeeds(w.metrics().contact_times, w.scene().pitch);
   m.wave_speed = 0.0;
@@ -274,83 +228,95 @@ void SimNode::publishState() {
   m.contacts = w.stats().contacts;
   m.contact_events = contacts_.sent();
   m.kinetic_energy = w.kineticEnergy();
-  m.status = status();
+  m.status = core::toString(r.status());
   if (w.status() == core::WorldStatus::kError)
     m.message = w.errorMessage();
-  else if (behind_)
-    m.message = "falling behind: achieved real-time factor " + fmt(achieved_rtf_, 3) + " of " +
-                fmt(opt_.real_time_factor, 3) + " requested";
+  else if (r.behind())
+    m.message = "falling behind: achieved real-time factor " + fmt(r.achievedRealTimeFactor(), 3) +
+                " of " + fmt(opt_.real_time_factor, 3) + " requested";
   m.count = w.bodyCount();
-  m.spacing_ratio = cfg_.scene.spacing_ratio;
-  m.squareness.assign(cfg_.domino.squareness.begin(), cfg_.domino.squareness.end());
+  m.spacing_ratio = cfg.scene.spacing_ratio;
+  m.squareness.assign(cfg.domino.squareness.begin(), cfg.domino.squareness.end());
   m.pitch = w.scene().pitch;
+  m.end_reason = core::toString(r.endReason());
+  m.end_time = std::isfinite(r.endTime()) ? r.endTime() : 0.0;
+  m.pushed = r.pushed();
   state_pub_.publish(m);
   bag_.write("/domino_sim/wave_state", m.header.stamp, m);
 }
 
-std::string SimNode::applyRestart(const Restart::Request& req, core::SimConfig* cfg) const {
-  // a field left at 0 (or empty) keeps its current value
-  std::vector<std::pair<std::string, core::ParamValue>> kv;
-  if (req.spacing_ratio != 0.0) kv.emplace_back("spacing_ratio", req.spacing_ratio);
+std::string SimNode::restartFields(const Restart::Request& req, std::vector<core::ParamAssignment>* kv) const {
+  // a field left at 0 (or empty) keeps its current value; `params` can set any value, 0 too
+  if (req.spacing_ratio != 0.0) kv->emplace_back("spacing_ratio", req.spacing_ratio);
   if (!req.squareness.empty()) {
     if (req.squareness.size() != 1 && req.squareness.size() != 3)
       return "squareness: " + std::to_string(req.squareness.size()) +
              " values; allowed empty, one value or three (m, n, p), each in " +
              core::simParamTable().find("squareness")->info.bounds.text();
-    kv.emplace_back("squareness", std::vector<double>(req.squareness.begin(), req.squareness.end()));
+    kv->emplace_back("squareness", std::vector<double>(req.squareness.begin(), req.squareness.end()));
   }
-  if (req.count != 0) kv.emplace_back("count", static_cast<std::int64_t>(req.count));
-  if (req.seed != 0) kv.emplace_back("seed", static_cast<std::int64_t>(req.seed));
-  if (req.mu_dd != 0.0) kv.emplace_back("mu_dd", req.mu_dd);
-  if (req.mu_df != 0.0) kv.emplace_back("mu_df", req.mu_df);
-  if (req.restitution != 0.0) kv.emplace_back("restitution", req.restitution);
-  if (req.omega0 != 0.0) kv.emplace_back("omega0", req.omega0);
-  return applyAll(kv, cfg);
+  if (req.count != 0) kv->emplace_back("count", static_cast<std::int64_t>(req.count));
+  if (req.seed != 0) kv->emplace_back("seed", static_cast<std::int64_t>(req.seed));
+  if (req.mu_dd != 0.0) kv->emplace_back("mu_dd", req.mu_dd);
+  if (req.mu_df != 0.0) kv->emplace_back("mu_df", req.mu_df);
+  if (req.restitution != 0.0) kv->emplace_back("restitution", req.restitution);
+  if (req.omega0 != 0.0) kv->emplace_back("omega0", req.omega0);
+  return "";
 }
 
 bool SimNode::onRestart(Restart::Request& req, Restart::Response& res) {
-  core::SimConfig cfg = cfg_;
-  std::string err = applyRestart(req, &cfg);
-  if (err.empty() && !startEpisode(cfg, &err)) {
-    // World refused the scene: nothing changed
+  std::vector<core::ParamAssignment> kv;
+  std::vector<std::string> warnings;
+  std::string err = restartFields(req, &kv);
+  if (err.empty()) {
+    for (const std::string& p : req.params)
+      if (p.find('=') == std::string::npos) {
+        err = "params: '" + p + "' is not key=value (e.g. \"mu_dd=0\", \"kn=1e5\", \"dt=2e-5\")";
+        break;
+      }
   }
+  if (err.empty()) err = runner_->restart(kv, req.params, &warnings);
   if (!err.empty()) {
     res.success = false;
     res.message = err + "; the running scene goes on unchanged";
-    ROS_WARN_STREAM("domino_sim: restart refused: " << res.message);
+    last_refusal_ = "restart refused: " + res.message;
+    ROS_WARN_STREAM("domino_sim: " << last_refusal_);
     return true;
   }
+  last_refusal_.clear();
   res.success = true;
-  res.message = "episode " + std::to_string(episode_) + ": " + std::to_string(cfg_.scene.count) +
-                " dominoes, spacing_ratio " + fmt(cfg_.scene.spacing_ratio) + ", squareness [" +
-                squarenessText(cfg_) + "]";
+  res.message = describe();
+  // what the params request set, as it runs now
+  std::string set;
+  for (const std::string& p : req.params) {
+    const std::string key = p.substr(0, p.find('='));
+    if (!core::simParamTable().find(key)) continue;  // retired: its warning says so
+    set += (set.empty() ? "" : ", ") + key + "=" + core::getParamText(runner_->config(), key);
+  }
+  if (!set.empty()) res.message += "; " + set;
+  for (const std::string& w : warnings) res.message += "; warning: " + w;
   ROS_INFO_STREAM("domino_sim: restart: " << res.message);
   dr_->updateConfig(currentConfig());
   return true;
 }
 
 bool SimNode::onPause(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-  paused_ = true;
-  drainEvents();
-  publishFrame(false);
-  publishState();
+  runner_->pause();
   res.success = true;
-  res.message = "paused at sim_time " + fmt(world_->state().time, 6);
+  res.message = "paused at sim_time " + fmt(runner_->world().time(), 6);
   return true;
 }
 
 bool SimNode::onResume(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-  paused_ = false;
-  reanchor();
-  publishState();
+  runner_->resume();
   res.success = true;
-  res.message = "running from sim_time " + fmt(world_->state().time, 6);
+  res.message = "running from sim_time " + fmt(runner_->world().time(), 6);
   return true;
 }
 
 bool SimNode::onStep(Step::Request& req, Step::Response& res) {
-  res.sim_time = world_->state().time;
-  if (!paused_) {
+  res.sim_time = runner_->world().time();
+  if (runner_->status() != core::RunStatus::kPaused) {
     res.success = false;
     res.message = "step works only while paused; call ~pause first";
     return true;
@@ -360,28 +326,22 @@ bool SimNode::onStep(Step::Request& req, Step::Response& res) {
     res.message = "steps: " + std::to_string(req.steps) + " is out of range; allowed [1, 1000000]";
     return true;
   }
-  const std::uint64_t done = world_->step(req.steps);
-  drainEvents();
-  checkFinished();
-  publishFrame(false);
-  publishState();
-  res.sim_time = world_->state().time;
+  const std::uint64_t done = runner_->step(req.steps);
+  res.sim_time = runner_->world().time();
   res.success = done == req.steps;
   res.message = res.success ? "advanced " + std::to_string(done) + " steps"
-                            : "stopped after " + std::to_string(done) + " steps: " + world_->errorMessage();
+                            : "stopped after " + std::to_string(done) + " steps: " + runner_->world().errorMessage();
   return true;
 }
 
 bool SimNode::onPush(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-  if (world_->status() == core::WorldStatus::kError) {
+  if (!runner_->push()) {
     res.success = false;
-    res.message = "the scene is in error (" + world_->errorMessage() + "); restart it first";
+    res.message = "the scene is in error (" + runner_->world().errorMessage() + "); restart it first";
     return true;
   }
-  const double omega = cfg_.scene.omega0 > 0.0 ? cfg_.scene.omega0 : core::SimConfig().scene.omega0;
-  world_->push(0, omega);
-  pushed_ = true;
-  finished_ = false;
+  const core::SimConfig& c = runner_->config();
+  const double omega = c.scene.omega0 > 0.0 ? c.scene.omega0 : core::SimConfig().scene.omega0;
   res.success = true;
   res.message = "pushed domino_1 with " + fmt(omega) + " rad/s";
   return true;
@@ -392,11 +352,12 @@ std::string SimNode::startRecording() {
   const std::string err = bag_.open(opt_.bag);
   if (!err.empty()) return err;
   // what a reader needs from the start: static TF, every frame, the whole drawing
-  const ros::Time stamp = clock_.stamp(world_->state().time);
+  const core::World& w = runner_->world();
+  const ros::Time stamp = clock_.stamp(w.time());
   tf_.publishStatic(stamp);
-  tf_.reset(world_->bodyCount());
-  publishFrame(true);
-  markers_.publishAll(*world_, stamp);
+  tf_.reset(w.bodyCount());
+  onFrame(w, true);
+  markers_.publishAll(w, stamp);
   publishState();
   return "";
 }
@@ -424,17 +385,18 @@ bool SimNode::onRecord(std_srvs::SetBool::Request& req, std_srvs::SetBool::Respo
 }
 
 WaveConfig SimNode::currentConfig() const {
+  const core::SimConfig& cfg = runner_->config();
   WaveConfig c;
-  c.count = cfg_.scene.count;
-  c.spacing_ratio = cfg_.scene.spacing_ratio;
-  c.squareness = squarenessText(cfg_);
-  c.seed = static_cast<int>(std::min<std::uint64_t>(cfg_.scene.seed, 2147483647u));
-  c.mu_dd = cfg_.contact.mu_dd;
-  c.mu_df = cfg_.contact.mu_df;
-  c.restitution = core::restitutionFromEta(cfg_.contact.eta_n);
-  c.omega0 = cfg_.scene.omega0;
-  c.friction_model = core::toString(cfg_.contact.friction_model);
-  c.mass_model = core::toString(cfg_.domino.mass_model);
+  c.count = cfg.scene.count;
+  c.spacing_ratio = cfg.scene.spacing_ratio;
+  c.squareness = squarenessText(cfg);
+  c.seed = static_cast<int>(std::min<std::uint64_t>(cfg.scene.seed, 2147483647u));
+  c.mu_dd = cfg.contact.mu_dd;
+  c.mu_df = cfg.contact.mu_df;
+  c.restitution = core::restitutionFromEta(cfg.contact.eta_n);
+  c.omega0 = cfg.scene.omega0;
+  c.friction_model = core::toString(cfg.contact.friction_model);
+  c.mass_model = core::toString(cfg.domino.mass_model);
   c.real_time_factor = opt_.real_time_factor;
   c.tf_rate = opt_.tf_rate;
   c.state_rate = opt_.state_rate;
@@ -445,30 +407,43 @@ WaveConfig SimNode::currentConfig() const {
 
 void SimNode::onReconfigure(WaveConfig& c, uint32_t level) {
   if (!dr_initialized_) {
-    // the server's first call carries its defaults: show what runs instead
+    // the server's first call carries its defaults (or values a former run left on the
+    // parameter server): show what runs instead, which came from the launch inputs only
     dr_initialized_ = true;
     c = currentConfig();
     return;
   }
-  // live options
-  if (c.real_time_factor != opt_.real_time_factor) {
-    opt_.real_time_factor = c.real_time_factor;
-    reanchor();
-  }
-  opt_.tf_rate = c.tf_rate;
-  opt_.state_rate = c.state_rate;
+  const WaveConfig cur = currentConfig();
+  std::vector<std::string> refused;
+  // live options, each checked against the node's table
+  auto live = [&](const char* key, const core::ParamValue& v, auto apply) {
+    NodeOptions o = opt_;
+    const std::string err = nodeParamTable().set(o, key, v);
+    if (err.empty())
+      apply(o);
+    else
+      refused.push_back(err);
+  };
+  if (c.real_time_factor != cur.real_time_factor)
+    live("real_time_factor", c.real_time_factor, [&](const NodeOptions& o) {
+      opt_.real_time_factor = o.real_time_factor;
+      runner_->setRealTimeFactor(o.real_time_factor);
+    });
+  if (c.tf_rate != cur.tf_rate)
+    live("tf_rate", c.tf_rate, [&](const NodeOptions& o) { opt_.tf_rate = o.tf_rate; });
+  if (c.state_rate != cur.state_rate)
+    live("state_rate", c.state_rate, [&](const NodeOptions& o) { opt_.state_rate = o.state_rate; });
+  runner_->setRates(opt_.tf_rate, opt_.state_rate);
   opt_.contact_markers = c.contact_markers;
   if (c.floor_events != opt_.floor_events) {
     opt_.floor_events = c.floor_events;
-    world_->setFloorEvents(opt_.floor_events);
+    runner_->world().setFloorEvents(opt_.floor_events);
   }
-  // scene fields restart the scene
+  // scene fields restart the scene, through the same path as ~restart
   if (level & 1) {
-    const WaveConfig cur = currentConfig();
-    core::SimConfig cfg = cfg_;
     // only the fields that differ from what runs (a seed beyond int range, or eta_n's
     // restitution round trip, must not change by being shown)
-    std::vector<std::pair<std::string, core::ParamValue>> kv;
+    std::vector<core::ParamAssignment> kv;
     std::string err;
     if (c.count != cur.count) kv.emplace_back("count", static_cast<std::int64_t>(c.count));
     if (c.spacing_ratio != cur.spacing_ratio) kv.emplace_back("spacing_ratio", c.spacing_ratio);
@@ -485,40 +460,53 @@ void SimNode::onReconfigure(WaveConfig& c, uint32_t level) {
     if (c.omega0 != cur.omega0) kv.emplace_back("omega0", c.omega0);
     if (c.friction_model != cur.friction_model) kv.emplace_back("friction_model", c.friction_model);
     if (c.mass_model != cur.mass_model) kv.emplace_back("mass_model", c.mass_model);
-    if (err.empty()) err = applyAll(kv, &cfg);
-    if (err.empty() && !startEpisode(cfg, &err)) {
-    }
-    if (!err.empty()) ROS_ERROR_STREAM("domino_sim: reconfigure refused: " << err << "; the running scene goes on");
+    if (err.empty() && !kv.empty()) err = runner_->restart(kv);
+    if (!err.empty()) refused.push_back(err);
   }
+  if (!refused.empty()) {
+    std::string all;
+    for (const std::string& r : refused) all += (all.empty() ? "" : "; ") + r;
+    last_refusal_ = "reconfigure refused: " + all + "; the running scene goes on";
+    ROS_ERROR_STREAM("domino_sim: " << last_refusal_);
+    diag_.force_update();
+  } else {
+    last_refusal_.clear();
+  }
+  // the reply (and the server's parameters) show what runs: a refused value is reverted
   c = currentConfig();
 }
 
 void SimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
-  const core::World& w = *world_;
+  const core::EpisodeRunner& r = *runner_;
+  const core::World& w = r.world();
   if (w.status() == core::WorldStatus::kError) {
     s.summary(diagnostic_msgs::DiagnosticStatus::ERROR, w.errorMessage());
+  } else if (!last_refusal_.empty()) {
+    s.summary(diagnostic_msgs::DiagnosticStatus::WARN, last_refusal_);
   } else if (!param_errors_.empty()) {
     s.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%zu parameter errors at start-up (defaults used)",
                param_errors_.size());
   } else if (!param_warnings_.empty()) {
     s.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%zu parameter warnings at start-up",
                param_warnings_.size());
-  } else if (behind_) {
+  } else if (r.behind()) {
     s.summaryf(diagnostic_msgs::DiagnosticStatus::WARN,
-               "falling behind: achieved real-time factor %.2f of %.2f requested", achieved_rtf_,
-               opt_.real_time_factor);
+               "falling behind: achieved real-time factor %.2f of %.2f requested",
+               r.achievedRealTimeFactor(), opt_.real_time_factor);
   } else {
-    s.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "%s, real-time factor %.2f", status().c_str(),
-               achieved_rtf_);
+    s.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "%s, real-time factor %.2f",
+               core::toString(r.status()), r.achievedRealTimeFactor());
   }
-  s.add("episode", episode_);
-  s.add("sim_time", w.state().time);
+  s.add("episode", r.episode());
+  s.add("sim_time", w.time());
   s.add("front", w.metrics().front);
+  s.add("end_reason", std::string(core::toString(r.endReason())));
   s.add("awake", w.stats().awake);
   s.add("contact_events", contacts_.sent());
   s.add("solver_fallbacks", w.stats().fallbacks);
-  s.add("behind_ticks", behind_ticks_);
+  s.add("behind_ticks", r.behindTicks());
   s.add("recording", bag_.isOpen() ? bag_.path() : std::string("off"));
+  s.add("last_refusal", last_refusal_.empty() ? std::string("none") : last_refusal_);
   for (std::size_t k = 0; k < param_errors_.size(); ++k)
     s.add("parameter error " + std::to_string(k + 1), param_errors_[k]);
   for (std::size_t k = 0; k < param_warnings_.size(); ++k)

@@ -62,7 +62,6 @@ TEST(NodeOptions, Defaults) {
   EXPECT_EQ(d.bag, "domino_sim.bag");
   EXPECT_EQ(d.mesh_resolution, 8);
   EXPECT_TRUE(d.auto_push);
-  EXPECT_EQ(d.finish_energy, 1e-8);
   EXPECT_EQ(d.marker_moving_speed, 5e-3);
   EXPECT_EQ(d.marker_standing_tilt, 2.0 * M_PI / 180.0);
 }
@@ -75,14 +74,22 @@ TEST(NodeOptions, ValidationNamesTheKeyAndTheRange) {
   o.marker_mode = "sprites";
   EXPECT_EQ(validateOptions(o), "marker_mode: 'sprites' is not allowed; allowed auto|mesh|shared|box");
   o = NodeOptions();
-  o.finish_energy = 0.0;
-  EXPECT_EQ(validateOptions(o), "finish_energy: 0 is out of range; allowed (0, 1] J");
+  o.clock_start = 0.0;
+  EXPECT_EQ(validateOptions(o), "clock_start: 0 is out of range; allowed (0, 1e9] s");
   o = NodeOptions();
   o.marker_standing_tilt = 2.0;
   EXPECT_EQ(validateOptions(o), "marker_standing_tilt: 2 is out of range; allowed (0, 1.5708] rad");
   o = NodeOptions();
   o.mesh_resolution = 33;
   EXPECT_EQ(validateOptions(o), "mesh_resolution: 33 is out of range; allowed [1, 32]");
+}
+
+TEST(NodeOptions, FinishEnergyIsRetiredWithAWarning) {
+  NodeOptions o;
+  std::vector<std::string> warnings;
+  EXPECT_EQ(nodeParamTable().set(o, "finish_energy", 1e-8, &warnings), "");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("end_quiet_time"), std::string::npos);
 }
 
 TEST(NodeOptions, TypedSetKeepsTheOptionsOnFailure) {

@@ -10,6 +10,7 @@ import unittest
 import rospy
 import rostest
 from dynamic_reconfigure.client import Client
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from visualization_msgs.msg import Marker
 
 from domino_sim.srv import Restart
@@ -21,7 +22,7 @@ T = 0.0077
 
 def restart(**kw):
     req = dict(spacing_ratio=0.0, squareness=[], count=0, seed=0, mu_dd=0.0, mu_df=0.0,
-               restitution=0.0, omega0=0.0)
+               restitution=0.0, omega0=0.0, params=[])
     req.update(kw)
     return rospy.ServiceProxy(NODE + "/restart", Restart)(**req)
 
@@ -112,8 +113,66 @@ class TestRestart(unittest.TestCase):
         time.sleep(0.5)
         self.assertEqual(self.c.last_state().episode, ep)
         self.assertEqual(client.get_configuration(timeout=5)["squareness"], "3,3,3")
+        # ... and the refusal is visible to the caller: the reply shows the reverted value, and
+        # /diagnostics names the field and the value until the next accepted change
+        reply = client.update_configuration({"squareness": "abc"})
+        self.assertEqual(reply["squareness"], "3,3,3")
+        diag = self.wait_diagnostics(lambda st: "abc" in st.message)
+        self.assertIsNotNone(diag, "no diagnostics naming the refused value")
+        self.assertIn("squareness", diag.message)
+        self.assertEqual(diag.level, DiagnosticStatus.WARN)
+        self.assertIn("squareness", dict((kv.key, kv.value) for kv in diag.values)["last_refusal"])
+        client.update_configuration({"squareness": "4"})
+        diag = self.wait_diagnostics(lambda st: "abc" not in st.message)
+        self.assertIsNotNone(diag)
+        self.assertEqual(dict((kv.key, kv.value) for kv in diag.values)["last_refusal"], "none")
 
-    def test_4_clock_never_runs_backwards(self):
+    def wait_diagnostics(self, pred, timeout=10.0):
+        got = []
+        sub = rospy.Subscriber("/diagnostics", DiagnosticArray,
+                               lambda a: got.extend(st for st in a.status if "domino_sim" in st.name))
+        end = time.monotonic() + timeout
+        try:
+            while time.monotonic() < end:
+                for st in list(got):
+                    if pred(st):
+                        return st
+                time.sleep(0.05)
+        finally:
+            sub.unregister()
+        return None
+
+    def test_5_params_set_any_key_to_any_allowed_value(self):
+        s0 = self.c.last_state()
+        res = restart(spacing_ratio=2.0, params=["mu_dd=0", "kn=1e5", "dt=2e-5", "seed=0", "omega0=0"])
+        self.assertTrue(res.success, res.message)
+        for part in ["mu_dd=0", "kn=100000", "dt=2e-5", "seed=0", "omega0=0"]:
+            self.assertIn(part, res.message)
+        s1 = self.c.wait_state(lambda s: s.episode == s0.episode + 1)
+        self.assertIsNotNone(s1)
+        self.assertAlmostEqual(s1.spacing_ratio, 2.0)
+        cfg = Client(NODE, timeout=10).get_configuration(timeout=5)
+        self.assertEqual(cfg["mu_dd"], 0.0)
+        self.assertEqual(cfg["seed"], 0)
+        self.assertEqual(cfg["omega0"], 0.0)
+        # the typed fields keep their 0-keeps meaning, and params come after them
+        res = restart(mu_dd=0.3, params=["mu_dd=0.25"])
+        self.assertTrue(res.success, res.message)
+        self.assertIn("mu_dd=0.25", res.message)
+        # bad params: refused with the core's message, nothing changes
+        for params, parts in [(["kn=-1"], ["kn", "-1", "out of range"]),
+                              (["warp=1"], ["unknown key 'warp'"]),
+                              (["mu_dd"], ["params", "key=value"]),
+                              (["dt=2e-3"], ["dt"])]:
+            ep = self.c.last_state().episode
+            res = restart(params=params)
+            self.assertFalse(res.success, params)
+            for p in parts:
+                self.assertIn(p, res.message, params)
+            time.sleep(0.2)
+            self.assertEqual(self.c.last_state().episode, ep)
+
+    def test_9_clock_never_runs_backwards(self):
         time.sleep(0.2)
         self.assertGreater(len(self.clock), 10)
         self.assertTrue(all(b > a for a, b in zip(self.clock, self.clock[1:])), "clock went backwards")

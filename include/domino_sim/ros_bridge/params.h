@@ -33,9 +33,6 @@ struct NodeOptions {
   std::string bag;             ///< bag path (relative: to the node's working directory)
   bool shutdown_on_finish{};   ///< exit once the wave has finished (for batch runs)
   double clock_start{};        ///< ROS time of the first episode's start (s)
-  /// without sleeping, the wave has finished once the kinetic energy stays below this for
-  /// sleep_time (J)
-  double finish_energy{};
   /// a domino is drawn as toppling when its speed or its spin times radius exceeds this (m/s)
   double marker_moving_speed{};
   double marker_standing_tilt{};  ///< a domino tilted less than this is drawn as standing (rad)

@@ -1,6 +1,8 @@
-// SimNode: the domino_sim ROS node, a thin adapter over core::World. It paces the DEM on the
-// wall clock (a WallTimer), maps simulated time to ROS time (EpisodeClock, /clock), and hands
-// the state to one publisher per output (TF, markers, contact events, wave state, bag).
+// SimNode: the domino_sim ROS node, a thin adapter over core::EpisodeRunner (pacing, output
+// schedule, wave end and restarts live there, ROS-free and tested without a master). The node
+// ticks the runner from a WallTimer, maps simulated time to ROS time (EpisodeClock, /clock),
+// turns services and dynamic_reconfigure into runner calls, and hands what the runner emits to
+// one publisher per output (TF, markers, contact events, wave state, bag).
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -17,6 +19,7 @@
 #include "domino_sim/Step.h"
 #include "domino_sim/WaveConfig.h"
 #include "domino_sim/WaveState.h"
+#include "domino_sim/core/episode_runner.h"
 #include "domino_sim/core/world.h"
 #include "domino_sim/ros_bridge/bag_recorder.h"
 #include "domino_sim/ros_bridge/contact_publisher.h"
@@ -28,26 +31,29 @@
 namespace domino_sim {
 namespace ros_bridge {
 
-class SimNode {
+class SimNode : private core::RunnerSink {
  public:
   SimNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~SimNode() override;
+  /// A signal asked the node to stop (safe to call from a signal handler): the next tick
+  /// closes the bag, restores the parameters and shuts down.
+  static void requestStopFromSignal();
 
  private:
-  /// Build a new World from cfg and make it the running episode. On failure (*err set)
-  /// the running scene is untouched.
-  bool startEpisode(const core::SimConfig& cfg, std::string* err);
+  // what the runner emits
+  void onEpisode(const core::World& w, std::uint32_t episode) override;
+  void onEvents(const core::World& w) override;
+  void onFrame(const core::World& w, bool refresh_all) override;
+  void onState(const core::World& w) override;
+  void onFinished(const core::World& w, core::WaveEnd e) override;
+  void onError(const core::World& w) override;
+  void onBehind(bool behind) override;
+
   void tick(const ros::WallTimerEvent&);
-  /// Step towards target (sim s) until the wall deadline, publishing on the way.
-  void advance(double target, const ros::WallTime& deadline);
-  void publishFrame(bool refresh_all);
   void publishState();
-  void drainEvents();
-  void checkFinished();
-  void reanchor();
-  std::string status() const;
-  /// Apply changed scene fields to a copy of the running config; "" or the error.
-  std::string applyRestart(const Restart::Request& req, core::SimConfig* cfg) const;
-  core::SimConfig sceneConfigFor(const core::SimConfig& cfg) const;
+  std::string describe() const;
+  /// The typed fields of a restart request (0 or empty keeps the current value); "" or the error.
+  std::string restartFields(const Restart::Request& req, std::vector<core::ParamAssignment>* kv) const;
 
   bool onRestart(Restart::Request& req, Restart::Response& res);
   bool onPause(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
@@ -59,19 +65,24 @@ class SimNode {
   WaveConfig currentConfig() const;
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s);
   std::string startRecording();
+  /// Close the bag, restore the parameters, then ros::shutdown() (signals, shutdown_on_finish).
+  void requestShutdown(const char* why);
+  /// Put the private parameters that dynamic_reconfigure wrote back as they were at start-up.
+  void restoreParams();
 
   ros::NodeHandle nh_, pnh_;
-  core::SimConfig cfg_;  ///< the running episode's configuration
   NodeOptions opt_;
   std::vector<std::string> param_errors_;  ///< bad parameters found at start-up
   std::vector<std::string> param_warnings_;  ///< retired parameters found at start-up
-  std::unique_ptr<core::World> world_;
-  std::uint32_t episode_ = 0;
+  std::vector<std::pair<std::string, XmlRpc::XmlRpcValue>> params_at_start_;
+  std::vector<std::string> reconfigure_keys_;  ///< the keys the reconfigure server writes
+  std::string last_refusal_;  ///< the latest refused reconfigure or restart ("" after a success)
   EpisodeClock clock_;
   BagRecorder bag_;
   TfPublisher tf_;
   MarkerPublisher markers_;
   ContactPublisher contacts_;
+  std::unique_ptr<core::EpisodeRunner> runner_;
   ros::Publisher clock_pub_, state_pub_;
   ros::ServiceServer srv_restart_, srv_pause_, srv_resume_, srv_step_, srv_push_, srv_record_;
   ros::WallTimer timer_;
@@ -79,21 +90,6 @@ class SimNode {
   std::unique_ptr<dynamic_reconfigure::Server<WaveConfig>> dr_;
   bool dr_initialized_ = false;
   diagnostic_updater::Updater diag_;
-
-  bool paused_ = false;
-  bool pushed_ = false;
-  bool finished_ = false;
-  double still_since_ = -1.0;  ///< sim time since which nothing moves (sleep off)
-  bool error_logged_ = false;
-  ros::WallTime wall_anchor_;
-  double sim_anchor_ = 0.0;
-  double next_tf_ = 0.0, next_state_ = 0.0, next_refresh_ = 0.0;
-  ros::WallTime next_refresh_wall_;
-  ros::WallTime rtf_wall_;
-  double rtf_sim_ = 0.0;
-  double achieved_rtf_ = 0.0;
-  bool behind_ = false;
-  std::uint64_t behind_ticks_ = 0;
 };
 
 }  // namespace ros_bridge
