@@ -19,7 +19,10 @@
 
   <param name="/use_sim_time" value="true"/>
 
-  <node pkg="domino_sim" type="domino_sim_node" name="domino_sim" output="screen" required="true">
+  <!-- clear_params: the node reads its launch inputs only, never what a former run left on the
+       parameter server (the reconfigure server writes every field there) -->
+  <node pkg="domino_sim" type="domino_sim_node" name="domino_sim" output="screen" required="true"
+        clear_params="true">
     <rosparam file="$(arg config)" command="load"/>
     <rosparam file="$(arg node_config)" command="load"/>
     <param name="count" value="$(arg count)"/>
