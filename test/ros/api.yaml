@@ -22,3 +22,13 @@ parameters:
 frames:
   parent: world
   pattern: domino_{i}     # i = 1..N, no padding
+# fields that clients read or set (a message may gain fields; these never go away)
+fields:
+  domino_sim/WaveState: [header, episode, sim_time, real_time_factor, front, wave_speed, tilt_deg,
+                         awake, contacts, contact_events, kinetic_energy, status, message, count,
+                         spacing_ratio, squareness, v_inf, pitch, end_reason, end_time, pushed]
+  domino_sim/RestartRequest: [spacing_ratio, squareness, count, seed, mu_dd, mu_df, restitution,
+                              omega0, params]
+  domino_sim/RestartResponse: [success, message]
+  domino_sim/ContactEvent: [header, episode, sim_time, body_a, body_b, kind, point, normal, overlap,
+                            normal_force, tangential_force, normal_speed, height, duration]

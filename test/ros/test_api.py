@@ -44,6 +44,15 @@ class TestApi(unittest.TestCase):
         for key in paper:
             self.assertTrue(rospy.has_param(self.api["node"] + "/" + key), key)
 
+    def test_message_fields(self):
+        import importlib
+        for name, fields in self.api["fields"].items():
+            pkg, cls = name.split("/")
+            kind = "srv" if cls.endswith(("Request", "Response")) else "msg"
+            msg = getattr(importlib.import_module(pkg + "." + kind), cls)
+            for f in fields:
+                self.assertIn(f, msg.__slots__, "%s lost the field %s" % (name, f))
+
 
 if __name__ == "__main__":
     rospy.init_node("test_api")
