@@ -13,6 +13,7 @@ squareness: [7, 7, 7]  # exponents [m, n, p] (x thickness, y width, z height) (-
 seed: 1                # seed of the placement deviations (-); [0, 2147483647]
 position_noise: 0.0005 # largest horizontal placement deviation, uniform in a disc (m); [0, 0.01]
 omega0: 10.0           # initial angular velocity of domino 1 about its leading bottom edge (rad/s); [0, 200]
+layout: ""             # dominoes laid out by a file (doc/layouts.md) instead of the straight row (-); a YAML or CSV layout file, or empty
 
 # --- domino (43.2 x 21.9 x 7.7 mm commercial plastic domino) -----------------
 thickness: 0.0077      # T, along the row (m); (0, 1]

@@ -21,6 +21,22 @@ PairLaw makePairLaw(const ContactSpec& c, double m_i, double m_j, double mu) {
   return law;
 }
 
+PairLaw makePairLaw(const ContactSpec& c, double m_i, double m_j, double mu, double s_i, double s_j) {
+  if (std::isinf(m_j)) s_j = s_i;
+  if (s_i == 1.0 && s_j == 1.0) return makePairLaw(c, m_i, m_j, mu);
+  const double m = std::isinf(m_j) ? m_i : m_i * m_j / (m_i + m_j);
+  const double series = s_i == s_j ? 0.5 * s_i : s_i * s_j / (s_i + s_j);
+  PairLaw law;
+  law.kn = series * c.kn;
+  law.kt = series * c.kt;
+  law.cn = 2.0 * c.eta_n * std::sqrt(m * law.kn);
+  law.ct = 2.0 * c.eta_t * std::sqrt(m * law.kt);
+  law.mu = mu;
+  law.spring = c.friction_model == FrictionModel::kSpring;
+  law.no_attraction = c.no_attraction;
+  return law;
+}
+
 ContactForce contactForce(const PairLaw& law, const Vec3& n, double depth, const Vec3& vrel,
                           double dt, Vec3& delta_t) {
   ContactForce out;

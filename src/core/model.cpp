@@ -23,13 +23,14 @@ Model buildModel(const SimConfig& cfg, const Scene& scene) {
     m.inertia.push_back(s.mass.inertia);
     m.inv_inertia.push_back(s.mass.inertia.cwiseInverse());
     m.radius.push_back(s.shape.boundingRadius());
-    m.floor_law.push_back(makePairLaw(cfg.contact, s.mass.mass, kInf, cfg.contact.mu_df));
+    m.floor_law.push_back(makePairLaw(cfg.contact, s.mass.mass, kInf, cfg.contact.mu_df, s.stiffness_scale, 1.0));
     min_half = std::min(min_half, s.shape.half().minCoeff());
   }
   for (std::size_t a = 0; a < ns; ++a)
     for (std::size_t b = 0; b < ns; ++b)
       m.pair_law.push_back(makePairLaw(cfg.contact, scene.shapes[a].mass.mass,
-                                       scene.shapes[b].mass.mass, cfg.contact.mu_dd));
+                                       scene.shapes[b].mass.mass, cfg.contact.mu_dd,
+                                       scene.shapes[a].stiffness_scale, scene.shapes[b].stiffness_scale));
 
   m.shape.reserve(scene.bodies.size());
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
@@ -41,6 +42,8 @@ Model buildModel(const SimConfig& cfg, const Scene& scene) {
   }
 
   m.max_depth = cfg.solver.max_overlap_ratio * min_half;
+  for (const ShapeDef& s : scene.shapes)
+    m.shape_max_depth.push_back(cfg.solver.max_overlap_ratio * s.shape.half().minCoeff());
   m.box_margin = std::min(cfg.solver.box_margin, cfg.solver.box_margin_ratio * min_half);
   m.fat_margin = cfg.solver.broadphase_margin;
   m.gravity = Vec3(0.0, 0.0, -cfg.solver.gravity);

@@ -70,6 +70,10 @@ ParamTable<SimConfig> buildTable() {
   t.real("omega0", "rad/s", B::closed(0.0, 200.0), 10.0,
          "initial angular velocity of domino 1 about its leading bottom edge (0: standing)",
          [](auto& c) -> auto& { return c.scene.omega0; });
+  t.text("layout", "a YAML or CSV layout file, or empty", "",
+         "dominoes laid out by a file (doc/layouts.md: segments, arcs, spirals, forks, sizes, or a "
+         "pose list) instead of the straight row of count dominoes; empty = the row",
+         [](auto& c) -> auto& { return c.scene.layout; });
   // domino
   t.group("domino");
   t.real("thickness", "m", B::openLo(0.0, 1.0), 0.0077, "domino thickness T (along the row)",
@@ -163,7 +167,7 @@ ParamTable<SimConfig> buildTable() {
          "a sleeper wakes when a contact with an awake body changes its overlap by more",
          [](auto& c) -> auto& { return c.solver.wake_overlap; });
   t.real("max_overlap_ratio", "-", B::openLo(0.0, 1.0), 0.5,
-         "blow-up bound: overlap over the smallest half length that stops the run",
+         "blow-up bound: an overlap over this times the smallest half length of the body (of the smaller body of a pair) stops the run",
          [](auto& c) -> auto& { return c.solver.max_overlap_ratio; });
   t.retire("pair_window",
            "pair_window is no longer needed: the broad phase finds every pair of dominoes whose "

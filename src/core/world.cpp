@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "domino_sim/core/forces.h"
+#include "domino_sim/core/layout.h"
 #include "domino_sim/core/narrow_phase.h"
 #include "domino_sim/core/params.h"
 
@@ -29,7 +30,7 @@ std::string domino(int i) { return "domino " + std::to_string(i + 1); }
 
 }  // namespace
 
-World::World(const SimConfig& cfg) : World(cfg, dominoRow(cfg)) {}
+World::World(const SimConfig& cfg) : World(cfg, sceneOf(cfg)) {}
 
 World::World(const SimConfig& cfg, const Scene& scene, const WorldOptions& opt) {
   const std::string err = validateConfig(cfg);
@@ -291,10 +292,10 @@ bool World::collide(Pass pass) {
       return false;
     }
     if (g.depth <= 0.0) continue;
-    if (g.depth > m_.max_depth) {
+    if (g.depth > m_.maxDepthOf(l.a, l.b)) {
       fail("numerical blow-up: overlap " + fmtDouble(g.depth) + " m between " + domino(l.a) +
-           " and " + domino(l.b) + " exceeds the bound " + fmtDouble(m_.max_depth) +
-           " m (max_overlap_ratio times the smallest half length)");
+           " and " + domino(l.b) + " exceeds the bound " + fmtDouble(m_.maxDepthOf(l.a, l.b)) +
+           " m (max_overlap_ratio times the smaller body's smallest half length)");
       return false;
     }
     c.state.force = applyContactForce(m_.lawOf(l.a, l.b), l.a, l.b, g, dt, c.state.delta_t, st_, bw_);
@@ -304,10 +305,10 @@ bool World::collide(Pass pass) {
     if (predicting_) undo_.floor.emplace_back(i, fs);
     fs.geom = floorGeometry(m_, i, st_, bw_);
     if (fs.geom.depth <= 0.0) return true;
-    if (fs.geom.depth > m_.max_depth) {
+    if (fs.geom.depth > m_.maxDepthOf(i)) {
       fail("numerical blow-up: overlap " + fmtDouble(fs.geom.depth) + " m between " + domino(i) +
-           " and the floor exceeds the bound " + fmtDouble(m_.max_depth) +
-           " m (max_overlap_ratio times the smallest half length)");
+           " and the floor exceeds the bound " + fmtDouble(m_.maxDepthOf(i)) +
+           " m (max_overlap_ratio times its smallest half length)");
       return false;
     }
     fs.force = applyContactForce(m_.floorLawOf(i), -1, i, fs.geom, dt, fs.delta_t, st_, bw_);
@@ -406,6 +407,7 @@ bool World::heunStart() {
   undo_.metric_pairs.clear();
   undo_.woken.clear();
   undo_.front = metrics_.front;
+  undo_.last_hit_time = metrics_.last_hit_time;
   undo_.events = events_.size();
   undo_.active = active_;
   undo_.stats = stats_;
@@ -419,6 +421,7 @@ bool World::heunStart() {
   for (const int a : undo_.metric_pairs)
     metrics_.contact_times[a] = metrics_.contact_heights[a] = metrics_.contact_speeds[a] = kNoValue;
   metrics_.front = undo_.front;
+  metrics_.last_hit_time = undo_.last_hit_time;
   events_.resize(undo_.events);
   active_ = undo_.active;
   stats_ = undo_.stats;

@@ -38,12 +38,62 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
+// per branch: whether and when the wave reached its last domino; along a path, the speed along
+// it (arc length per time) per domino, V_i = (s_(i+1) - s_(i-1)) / (t_(i+1) - t_(i-1)) within
+// a branch, and its mean from the 15th domino of a branch to the second last (as v_inf)
+nlohmann::json layoutJson(const RunResult& r) {
+  const core::Layout& l = r.layout;
+  nlohmann::json j;
+  j["file"] = l.source;
+  j["count"] = l.dominoes.size();
+  j["is_path"] = l.is_path;
+  j["first_hit"] = array(r.first_hit);
+  nlohmann::json doms = nlohmann::json::array();
+  for (const core::LayoutDomino& d : l.dominoes)
+    doms.push_back({{"x", d.x}, {"y", d.y}, {"yaw_deg", d.yaw * 180.0 / M_PI}, {"size", d.scale}, {"s", d.s},
+                    {"element", d.element}});
+  j["dominoes"] = doms;
+  std::vector<double> speeds(l.dominoes.size(), kNoValue);
+  double sum = 0.0;
+  int n = 0;
+  nlohmann::json branches = nlohmann::json::array();
+  for (const core::LayoutBranch& b : l.branches) {
+    const int last = b.dominoes.back();
+    const double t_end = r.first_hit[last];
+    branches.push_back({{"name", b.name}, {"first", b.dominoes.front() + 1}, {"last", last + 1},
+                        {"count", b.dominoes.size()},
+                        {"fork_domino", b.fork_domino >= 0 ? nlohmann::json(b.fork_domino + 1) : nlohmann::json(nullptr)},
+                        {"reached", std::isfinite(t_end)}, {"time", numberOrNull(t_end)}});
+    if (!l.is_path) continue;
+    for (std::size_t k = 1; k + 1 < b.dominoes.size(); ++k) {
+      const int i0 = b.dominoes[k - 1], i = b.dominoes[k], i1 = b.dominoes[k + 1];
+      const double dt = r.first_hit[i1] - r.first_hit[i0];
+      if (!(dt > 0.0)) continue;
+      speeds[i] = (l.dominoes[i1].s - l.dominoes[i0].s) / dt;
+      if (k >= 14 && k + 2 < b.dominoes.size()) sum += speeds[i], ++n;
+    }
+  }
+  j["branches"] = branches;
+  j["path_speeds"] = array(speeds);
+  j["path_speed"] = n > 0 ? nlohmann::json(sum / n) : nlohmann::json(nullptr);
+  int hit = 0;
+  for (double t : r.first_hit) hit += std::isfinite(t);
+  j["hit"] = hit;
+  return j;
+}
+
 }  // namespace
 
 RunResult runRow(const core::SimConfig& cfg) {
   RunResult r;
   r.cfg = cfg;
   core::World world(cfg);
+  if (!cfg.scene.layout.empty()) {
+    r.has_layout = true;
+    const std::string err = core::loadLayoutFile(cfg.scene.layout, cfg, &r.layout);
+    if (!err.empty()) throw std::invalid_argument(err);  // World(cfg) has read it already
+    r.first_hit.assign(world.bodyCount(), kNoValue);
+  }
   world.setFloorEvents(false);
   r.pitch = world.scene().pitch;
   const double dt = cfg.solver.dt;
@@ -72,6 +122,11 @@ RunResult runRow(const core::SimConfig& cfg) {
   for (std::uint64_t k = 0; k < steps; ++k) {
     if (!world.step()) break;
     r.contact_events += world.events().size();
+    if (r.has_layout)
+      for (const core::ContactEvent& e : world.events())
+        if (e.kind == core::ContactEventKind::kBegin && e.body_a > 0)
+          for (const std::uint32_t b : {e.body_a, e.body_b})
+            if (std::isnan(r.first_hit[b - 1])) r.first_hit[b - 1] = e.time;
     world.clearEvents();
     if (sample_every) {
       if (world.state().steps % sample_every == 0)
@@ -98,6 +153,11 @@ RunResult runRow(const core::SimConfig& cfg) {
   r.stats = world.stats();
   r.speeds = core::waveSpeeds(r.metrics.contact_times, r.pitch);
   r.v_inf = core::intrinsicSpeed(r.speeds);
+  if (r.has_layout) {
+    // not a row: speeds along the path are in the layout section
+    std::fill(r.speeds.begin(), r.speeds.end(), kNoValue);
+    r.v_inf = kNoValue;
+  }
   r.end_at_stop = ended();
   if (r.ok && r.end_at_stop == core::WaveEnd::kRunning) {
     char buf[320];
@@ -121,6 +181,7 @@ nlohmann::json toJson(const RunResult& r) {
   j["contact_heights"] = array(r.metrics.contact_heights);
   j["contact_speeds"] = array(r.metrics.contact_speeds);
   j["front"] = r.metrics.front;
+  if (r.has_layout) j["layout"] = layoutJson(r);
   j["wave_end"] = {{"ended", r.end_at_stop != core::WaveEnd::kRunning},
                    {"reason", core::toString(r.end_at_stop)},
                    {"time", numberOrNull(r.end_time)}};
@@ -208,13 +269,26 @@ bool writeJson(std::ostream& out, const RunResult& r) {
 std::string summary(const RunResult& r) {
   const core::SimConfig& c = r.cfg;
   const auto& s = c.domino.squareness;
-  const int n = c.scene.count;
+  const int n = r.has_layout ? static_cast<int>(r.layout.dominoes.size()) : c.scene.count;
   std::string out;
+  if (r.has_layout) out += "layout " + r.layout.source + ": ";
   out += "domino_sim: " + std::to_string(n) + " dominoes, s = " + fmt("%g", c.scene.spacing_ratio) +
          ", squareness [" + fmt("%g", s[0]) + " " + fmt("%g", s[1]) + " " + fmt("%g", s[2]) +
          "], " + core::toString(c.domino.mass_model) + " mass, dt = " + fmt("%g", c.solver.dt) +
          " s, " + core::toString(c.solver.integrator) + ", seed " + std::to_string(c.scene.seed) + "\n";
   if (!r.ok) out += "ERROR: " + r.error + "\n";
+  if (r.has_layout) {
+    const nlohmann::json j = layoutJson(r);
+    out += "dominoes hit: " + std::to_string(j["hit"].get<int>()) + " of " + std::to_string(n) + "\n";
+    for (const auto& b : j["branches"])
+      out += "  branch " + b["name"].get<std::string>() + " (dominoes " + std::to_string(b["first"].get<int>()) +
+             ".." + std::to_string(b["last"].get<int>()) + "): " +
+             (b["reached"].get<bool>() ? "reached its end at t = " + fmt("%.4f", b["time"].get<double>()) + " s"
+                                       : std::string("not reached")) + "\n";
+    if (!j["path_speed"].is_null())
+      out += "speed along the path (mean from the 15th domino of each branch) = " +
+             fmt("%.4f", j["path_speed"].get<double>()) + " m/s\n";
+  } else {
   const int last = r.metrics.front;
   double t_last = kNoValue;
   if (last >= 2) t_last = r.metrics.contact_times[last - 2];
@@ -235,6 +309,7 @@ std::string summary(const RunResult& r) {
     if (std::isfinite(h)) hsum += h, ++hn;
   if (hn) out += "mean first-contact height = " + fmt("%.2f", 1e3 * hsum / hn) + " mm = " +
                  fmt("%.3f", hsum / hn / c.domino.height) + " H\n";
+  }
   if (r.end_at_stop != core::WaveEnd::kRunning && std::isfinite(r.end_time))
     out += std::string("the wave ended at t = ") + fmt("%.3f", r.end_time) + " s (" +
            (r.end_at_stop == core::WaveEnd::kLastDomino ? "the last domino was hit"

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "domino_sim/core/layout.h"
 #include "domino_sim/core/world.h"
 
 namespace domino_sim {
@@ -35,6 +36,11 @@ struct RunResult {
   core::WaveEnd end_at_stop = core::WaveEnd::kRunning;
   /// warnings for the user (the wave had not ended at t_end, ...)
   std::vector<std::string> warnings;
+  /// a layout run (cfg.scene.layout): the layout, and per domino the time of its first
+  /// contact with any other domino (s; NaN if never)
+  bool has_layout = false;
+  core::Layout layout;
+  std::vector<double> first_hit;
 };
 
 /// Run cfg.run.t_end (or, with t_end=auto, until the wave has ended) of the row built

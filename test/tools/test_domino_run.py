@@ -106,7 +106,8 @@ class DominoRunCli(unittest.TestCase):
             params = json.load(open(out))["params"]
             listed = json.loads(run("--list-json").stdout)["keys"]
             self.assertEqual(set(params), {k["key"] for k in listed})
-            types = {"int": int, "double": float, "bool": bool, "enum": str, "vector": list}
+            types = {"int": int, "double": float, "bool": bool, "enum": str, "vector": list,
+                     "string": str}
             for k in listed:
                 self.assertIsInstance(params[k["key"]], types[k["type"]], k["key"])
             self.assertIs(params["sleep"], True)
@@ -175,6 +176,61 @@ class DominoRunCli(unittest.TestCase):
         p = run("t_end_max=0")
         self.assertNotEqual(p.returncode, 0)
         self.assertIn("t_end_max", p.stderr)
+
+    def layout(self, name):
+        return os.path.join(os.path.dirname(os.path.abspath(CONFIG or ".")), "layouts", name)
+
+    def test_example_layouts_carry_the_wave_to_every_branch_end(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "r.json")
+            for name, branches in [("s_curve.yaml", 1), ("fork2.yaml", 3), ("fork3.yaml", 4),
+                                   ("grow.yaml", 1), ("spiral.yaml", 1)]:
+                p = run("layout=" + self.layout(name), "t_end=auto", "sample_dt=0", "--json", out, "--quiet")
+                self.assertEqual(p.returncode, 0, name + p.stderr)
+                j = json.load(open(out))
+                lay = j["layout"]
+                self.assertEqual(len(lay["branches"]), branches, name)
+                for b in lay["branches"]:
+                    self.assertTrue(b["reached"], "%s: branch %s not reached" % (name, b["name"]))
+                self.assertEqual(lay["hit"], lay["count"], name)
+                self.assertEqual(len(lay["first_hit"]), lay["count"])
+                self.assertEqual(j["wave_end"]["reason"], "last_domino", name)
+                self.assertIsNone(j["v_inf"])  # not a row
+                # along the main branch the wave only moves on
+                main = lay["branches"][0]
+                t = lay["first_hit"][main["first"] - 1:main["last"]]
+                self.assertTrue(all(b > a for a, b in zip(t[1:], t[2:])), name)
+                if name != "grow.yaml":
+                    self.assertGreater(lay["path_speed"], 0.5, name)
+                    self.assertLess(lay["path_speed"], 1.5, name)
+            # fork2: both branches are as long and fire within a few ms of each other
+            p = run("layout=" + self.layout("fork2.yaml"), "t_end=auto", "sample_dt=0", "--json", out, "--quiet")
+            b = json.load(open(out))["layout"]["branches"]
+            self.assertEqual(b[1]["fork_domino"], 10)
+            self.assertEqual(b[2]["fork_domino"], 10)
+            self.assertLess(abs(b[1]["time"] - b[2]["time"]), 0.05)
+
+    def test_the_field_has_ten_thousand_dominoes(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "r.json")
+            p = run("layout=" + self.layout("field.yaml"), "t_end=0.3", "sample_dt=0", "--json", out, "--quiet")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            lay = json.load(open(out))["layout"]
+            self.assertGreaterEqual(lay["count"], 10000)
+            self.assertGreater(lay["hit"], 5)
+
+    def test_bad_layouts_exit_2_naming_the_element(self):
+        with tempfile.TemporaryDirectory() as d:
+            bad = os.path.join(d, "bad.yaml")
+            with open(bad, "w") as f:
+                f.write("path:\n  - straight: {count: 5}\n  - arc: {radius: 0.01, angle: 180}\n")
+            p = run("layout=" + bad, "t_end=0.1")
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("path[1].arc", p.stderr)
+            self.assertIn("overlap", p.stderr)
+            p = run("layout=" + os.path.join(d, "missing.yaml"), "t_end=0.1")
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("cannot read", p.stderr)
 
     def test_list_json_and_markdown(self):
         p = run("--list-json")

@@ -73,6 +73,9 @@ struct SceneSpec {
   /// initial angular velocity of domino 1 about its leading bottom edge, toward the row
   /// (rad/s). 0 leaves domino 1 standing (nothing happens unless pushed).
   double omega0{};
+  /// a layout file (YAML or CSV, doc/layouts.md) instead of the straight row of count
+  /// dominoes; "" = the row
+  std::string layout;
 };
 
 /// Numerics.

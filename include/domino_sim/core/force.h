@@ -23,6 +23,10 @@ struct PairLaw {
 
 /// Law for a pair of bodies of masses m_i, m_j (m_j = infinity for the floor).
 PairLaw makePairLaw(const ContactSpec& c, double m_i, double m_j, double mu);
+/// The same for particles whose stiffnesses are s_i and s_j times c.kn and c.kt (a domino k
+/// times the size, of the same material: k times as stiff); in series, the floor (m_j = inf)
+/// with the particle's own. s_i = s_j gives exactly the law above scaled by s_i.
+PairLaw makePairLaw(const ContactSpec& c, double m_i, double m_j, double mu, double s_i, double s_j);
 
 /// Result of the force law for one contact.
 struct ContactForce {

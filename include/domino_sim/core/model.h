@@ -4,6 +4,7 @@
 // The mutable rest (bodies, contacts, events, metrics) lives in the World's state.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct Model {
   double fat_margin = 0.0;   ///< broad-phase boxes grow by this beyond the narrow-phase box (m)
   double cell_size = 0.0;    ///< broad-phase grid cell edge (m)
   double max_depth = 0.0;    ///< blow-up bound on any overlap (m): max_overlap_ratio L
+  /// the bound per shape: max_overlap_ratio times its own smallest half length (m); a pair
+  /// uses the smaller of its two (a scene of one shape: max_depth everywhere)
+  std::vector<double> shape_max_depth;
   Vec3 gravity = Vec3::Zero();  ///< (m/s^2), along -z
 
   std::size_t bodyCount() const { return shape.size(); }
@@ -47,6 +51,8 @@ struct Model {
     return pair_law[static_cast<std::size_t>(shape[a]) * shapes.size() + shape[b]];
   }
   const PairLaw& floorLawOf(int body) const { return floor_law[shape[body]]; }
+  double maxDepthOf(int body) const { return shape_max_depth[shape[body]]; }
+  double maxDepthOf(int a, int b) const { return std::min(maxDepthOf(a), maxDepthOf(b)); }
 };
 
 /// Build the model of a scene. cfg must be valid (validateConfig); throws

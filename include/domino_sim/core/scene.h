@@ -17,6 +17,9 @@ namespace core {
 struct ShapeDef {
   Superquadric shape;
   MassProperties mass;
+  /// k_n and k_t of this shape over the config's (1: the paper's domino; a layout's domino of
+  /// size k: k, the same material)
+  double stiffness_scale = 1.0;
 };
 
 struct BodyInit {

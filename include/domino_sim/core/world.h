@@ -117,6 +117,7 @@ class World {
     std::vector<int> metric_pairs;  ///< contact_times entries set by the prediction
     std::vector<int> woken;         ///< bodies the prediction woke
     int front = 0;
+    double last_hit_time = 0.0;
     std::size_t events = 0;
     int active = 0;
     WorldStats stats;
