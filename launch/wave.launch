@@ -7,6 +7,7 @@
   <arg name="spacing_ratio" default="1.8" doc="face-to-face gap over thickness, lambda/T, (0, 10]"/>
   <arg name="squareness" default="7" doc="exponents: one value or m,n,p, each in [2, 40]"/>
   <arg name="seed" default="1" doc="seed of the placement deviations"/>
+  <arg name="layout" default="" doc="a layout file (doc/layouts.md; an absolute path, e.g. $(find domino_sim)/config/layouts/s_curve.yaml) instead of the straight row"/>
   <arg name="real_time_factor" default="1.0" doc="simulated s per wall s; 0 = as fast as possible"/>
   <arg name="rviz" default="false" doc="open rviz with config/wave.rviz"/>
   <arg name="record" default="false" doc="record a bag of /tf, markers, contact events and wave state"/>
@@ -29,6 +30,7 @@
     <param name="spacing_ratio" value="$(arg spacing_ratio)"/>
     <param name="squareness" value="$(arg squareness)" type="str"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="layout" value="$(arg layout)" type="str"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="record" value="$(arg record)"/>
     <param name="bag" value="$(arg bag)"/>

@@ -106,7 +106,8 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
 
   timer_ = nh_.createWallTimer(ros::WallDuration(kTickPeriod), &SimNode::tick, this);
   const core::SimConfig& c = runner_->config();
-  ROS_INFO_STREAM("domino_sim: " << c.scene.count << " dominoes, s = " << c.scene.spacing_ratio
+  ROS_INFO_STREAM("domino_sim: " << runner_->world().bodyCount() << " dominoes"
+                  << (c.scene.layout.empty() ? "" : " (layout " + c.scene.layout + ")") << ", s = " << c.scene.spacing_ratio
                   << ", squareness [" << squarenessText(c) << "], real-time factor "
                   << opt_.real_time_factor << (opt_.auto_push ? "" : ", waiting for ~push"));
 }
@@ -199,8 +200,8 @@ void SimNode::tick(const ros::WallTimerEvent&) {
 
 std::string SimNode::describe() const {
   const core::SimConfig& c = runner_->config();
-  return "episode " + std::to_string(runner_->episode()) + ": " + std::to_string(c.scene.count) +
-         " dominoes, spacing_ratio " + fmt(c.scene.spacing_ratio) + ", squareness [" +
+  return "episode " + std::to_string(runner_->episode()) + ": " + std::to_string(runner_->world().bodyCount()) +
+         " dominoes" + (c.scene.layout.empty() ? "" : " (layout " + c.scene.layout + ")") + ", spacing_ratio " + fmt(c.scene.spacing_ratio) + ", squareness [" +
          squarenessText(c) + "]";
 }
 
