@@ -122,6 +122,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_node_options test/ros/test_node_options.cpp)
   target_link_libraries(test_node_options domino_sim_ros ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_node_options PRIVATE DOMINO_SIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  # user-facing scripts keep the user's ROS_MASTER_URI / ROS_IP / ROS_HOSTNAME / ROS_HOME
+  add_test(NAME test_ros_env COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/test_ros_env.sh)
   add_test(NAME test_rviz_snapshot COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/test_rviz_snapshot.sh)
   # the batch tool's command line and JSON contract
   add_test(NAME test_domino_run_cli

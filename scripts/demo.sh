@@ -3,16 +3,18 @@
 # default scene (30 dominoes, s = 1.8, [7 7 7], dt = 5e-5 s) in real time, recording a bag,
 # and print a summary of the speeds. Extra arguments go to wave.launch (e.g. spacing_ratio:=2.6
 # squareness:=4 real_time_factor:=0). Output in build/demo/: wave.bag, speeds.csv, speeds.png.
+# Your ROS_MASTER_URI, ROS_IP, ROS_HOSTNAME and ROS_HOME are used when set (scripts/ros_env.sh);
+# without ROS_MASTER_URI the demo starts a private master on a free loopback port.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 source scripts/ros_env.sh
+use_master   # before setup.bash (its hook sets a default): your ROS_MASTER_URI if set, else a private master on a free loopback port
 set +u; source build/devel/setup.bash; set -u
-export ROS_MASTER_URI=http://127.0.0.1:$(free_port)
 out=$PWD/build/demo
 mkdir -p "$out"
 rm -f "$out/wave.bag"
-echo "domino_sim demo: roslaunch domino_sim wave.launch record:=true $* (private master $ROS_MASTER_URI)"
+echo "domino_sim demo: roslaunch domino_sim wave.launch record:=true $* ($DOMINO_SIM_MASTER_KIND master $ROS_MASTER_URI)"
 start=$(date +%s.%N)
 if ! timeout 300 roslaunch domino_sim wave.launch record:=true bag:="$out/wave.bag" \
      shutdown_on_finish:=true "$@" >"$out/launch.log" 2>&1; then

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Render the running wave in rviz off-screen (Xvfb, Mesa) and save a PNG.
 #   ./scripts/rviz_snapshot.sh OUT.png [wait_seconds] [wave.launch args ...]
-# Starts its own ROS master on a free loopback port, launches wave.launch with rviz:=true
+# Uses your ROS_MASTER_URI (ROS_IP, ROS_HOSTNAME, ROS_HOME) when set, else starts a private
+# master on a free loopback port; launches wave.launch with rviz:=true
 # (and the given args), waits wait_seconds (default 12), then grabs the screen; if rviz has
 # not drawn its 3D view yet (a first start on a fresh machine builds font and shader caches),
 # it keeps grabbing every 2 s for up to 60 s more. Needs a build (./scripts/setup.sh).
@@ -12,11 +13,13 @@ wait_s=${2:-12}
 shift $(( $# >= 2 ? 2 : 1 ))
 case "$out" in /*) ;; *) out="$PWD/$out" ;; esac
 source scripts/ros_env.sh
+use_master   # before setup.bash (its hook sets a default): your ROS_MASTER_URI if set, else a private master on a free loopback port
 set +u; source build/devel/setup.bash; set -u
-export ROS_MASTER_URI=http://127.0.0.1:$(free_port)
-export ROS_HOME LAUNCH_ARGS="$*" OUT="$out" WAIT_S="$wait_s"
+log_dir=$(ros_home)
+mkdir -p "$log_dir"
+export LAUNCH_ARGS="$*" OUT="$out" WAIT_S="$wait_s" LOG="$log_dir/rviz_snapshot.log"
 xvfb-run -a -s "-screen 0 1280x800x24" bash -c '
-  roslaunch domino_sim wave.launch rviz:=true $LAUNCH_ARGS >"$ROS_HOME/rviz_snapshot.log" 2>&1 &
+  roslaunch domino_sim wave.launch rviz:=true $LAUNCH_ARGS >"$LOG" 2>&1 &
   L=$!
   sleep "$WAIT_S"
   for i in $(seq 0 30); do
