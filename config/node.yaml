@@ -16,6 +16,7 @@ marker_moving_speed: 0.005 # drawn as toppling when its speed or spin times radi
 marker_standing_tilt: 0.03490658503988659  # drawn as standing below this tilt, 2 degrees (rad); (0, 1.5708]
 record: false              # record a bag from the start; see also the ~record service (-); true|false
 bag: domino_sim.bag        # bag path; relative paths are relative to the node's working directory (-); a writable file path
+record_overwrite: false    # recording (record or the ~record service) may replace an existing file at bag; false: refused, the file is kept (-); true|false
 shutdown_on_finish: false  # exit once the wave has finished (-); true|false
 clock_start: 1.0           # ROS time of the first episode's start (s); (0, 1e9]
 finish_energy: 1.0e-8      # without sleeping, finished once the kinetic energy stays below this for sleep_time (J); (0, 1]

@@ -11,6 +11,7 @@
   <arg name="rviz" default="false" doc="open rviz with config/wave.rviz"/>
   <arg name="record" default="false" doc="record a bag of /tf, markers, contact events and wave state"/>
   <arg name="bag" default="domino_sim.bag" doc="bag path when record is true (relative: to ROS_HOME, ~/.ros by default)"/>
+  <arg name="record_overwrite" default="false" doc="recording may replace an existing file at bag (false: refused, the file is kept)"/>
   <arg name="auto_push" default="true" doc="start with domino 1 pushed (false: call /domino_sim/push)"/>
   <arg name="shutdown_on_finish" default="false" doc="end the launch when the wave has finished"/>
   <arg name="config" default="$(find domino_sim)/config/paper.yaml" doc="scene and physics parameters"/>
@@ -29,6 +30,7 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="record" value="$(arg record)"/>
     <param name="bag" value="$(arg bag)"/>
+    <param name="record_overwrite" value="$(arg record_overwrite)"/>
     <param name="auto_push" value="$(arg auto_push)"/>
     <param name="shutdown_on_finish" value="$(arg shutdown_on_finish)"/>
   </node>

@@ -1,5 +1,7 @@
 #include "domino_sim/ros_bridge/bag_recorder.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -8,7 +10,7 @@
 namespace domino_sim {
 namespace ros_bridge {
 
-std::string BagRecorder::open(const std::string& path) {
+std::string BagRecorder::open(const std::string& path, bool overwrite) {
   close();
   error_.clear();
   messages_ = 0;
@@ -19,6 +21,16 @@ std::string BagRecorder::open(const std::string& path) {
   if (access(dir.c_str(), W_OK) != 0)
     return "bag: cannot write '" + path + "': directory '" + dir + "': " + std::strerror(errno) +
            "; allowed a writable file path";
+  if (!overwrite) {
+    // claim the path atomically: an existing file (a bag of an earlier run) is never truncated
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+    if (fd < 0 && errno == EEXIST)
+      return "bag: '" + path + "' exists; not overwriting it (parameter ~bag = '" + path +
+             "'; set ~record_overwrite to true to replace it, or choose another ~bag)";
+    if (fd < 0)
+      return "bag: cannot write '" + path + "': " + std::strerror(errno) + "; allowed a writable file path";
+    ::close(fd);
+  }
   try {
     auto bag = std::make_unique<rosbag::Bag>();
     bag->open(path, rosbag::bagmode::Write);

@@ -50,6 +50,8 @@ core::ParamTable<NodeOptions> buildTable() {
   t.boolean("record", false, "record a bag from the start", [](auto& o) -> auto& { return o.record; });
   t.text("bag", "a writable file path", "domino_sim.bag", "bag path (relative: to the node's working directory)",
          [](auto& o) -> auto& { return o.bag; });
+  t.boolean("record_overwrite", false, "recording may replace an existing file at bag (else it is refused)",
+            [](auto& o) -> auto& { return o.record_overwrite; });
   t.boolean("shutdown_on_finish", false, "exit once the wave has finished",
             [](auto& o) -> auto& { return o.shutdown_on_finish; });
   t.real("clock_start", "s", B::openLo(0.0, 1e9), 1.0, "ROS time at the start of the first episode",

@@ -60,7 +60,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   srv_record_ = pnh_.advertiseService("record", &SimNode::onRecord, this);
 
   if (opt_.record) {
-    const std::string err = bag_.open(opt_.bag);
+    const std::string err = bag_.open(opt_.bag, opt_.record_overwrite);
     if (err.empty())
       ROS_INFO_STREAM("domino_sim: recording to " << opt_.bag);
     else
@@ -389,7 +389,8 @@ bool SimNode::onPush(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& r
 
 std::string SimNode::startRecording() {
   pnh_.param("bag", opt_.bag, opt_.bag);  // the path may have been set since start-up
-  const std::string err = bag_.open(opt_.bag);
+  pnh_.param("record_overwrite", opt_.record_overwrite, opt_.record_overwrite);
+  const std::string err = bag_.open(opt_.bag, opt_.record_overwrite);
   if (!err.empty()) return err;
   // what a reader needs from the start: static TF, every frame, the whole drawing
   const ros::Time stamp = clock_.stamp(world_->state().time);

@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """Recording: a bag written through ~record holds every contact event that wave_state
-counted, the TF and the markers; an unwritable path is refused by name and the scene goes on."""
+counted, the TF and the markers; an unwritable path is refused by name and the scene goes on;
+an existing file is kept (refused, naming ~record_overwrite) unless record_overwrite is true."""
+import hashlib
 import os
 import sys
 import tempfile
@@ -58,6 +60,33 @@ class TestBag(unittest.TestCase):
         self.assertEqual(len(events), last.contact_events - first.contact_events)
         self.assertEqual(sorted({(e.body_a, e.body_b) for e in events if e.body_a > 0 and e.body_b == e.body_a + 1}),
                          [(i, i + 1) for i in range(1, last.count)])
+
+    def test_3_existing_file_is_not_overwritten(self):
+        path = os.path.join(tempfile.mkdtemp(), "precious.bag")
+        with open(path, "wb") as f:
+            f.write(b"an earlier run's bag\n" * 1000)
+        digest = hashlib.sha256(open(path, "rb").read()).hexdigest()
+        rospy.set_param(NODE + "/bag", path)
+        rospy.set_param(NODE + "/record_overwrite", False)
+        s0 = self.c.last_state()
+        res = self.record(True)
+        self.assertFalse(res.success, res.message)
+        self.assertIn(path, res.message)
+        self.assertIn("record_overwrite", res.message)
+        self.assertIn("exists", res.message)
+        time.sleep(0.3)
+        self.assertGreater(self.c.last_state().sim_time, s0.sim_time, "the scene must keep running")
+        self.assertEqual(hashlib.sha256(open(path, "rb").read()).hexdigest(), digest, "the file was changed")
+        # asked for: replaced by a readable bag
+        rospy.set_param(NODE + "/record_overwrite", True)
+        res = self.record(True)
+        self.assertTrue(res.success, res.message)
+        time.sleep(0.5)
+        res = self.record(False)
+        self.assertTrue(res.success, res.message)
+        with rosbag.Bag(path) as bag:
+            self.assertGreater(bag.get_message_count(), 0)
+        rospy.set_param(NODE + "/record_overwrite", False)
 
 
 if __name__ == "__main__":

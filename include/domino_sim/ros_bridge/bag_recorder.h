@@ -18,8 +18,9 @@ namespace ros_bridge {
 class BagRecorder {
  public:
   ~BagRecorder() { close(); }
-  /// Start writing path (overwritten). "" on success, else a message naming the path.
-  std::string open(const std::string& path);
+  /// Start writing path. An existing file is refused (left as it is) unless overwrite.
+  /// "" on success, else a message naming the path (and ~record_overwrite when it exists).
+  std::string open(const std::string& path, bool overwrite);
   void close();
   bool isOpen() const { return bag_ != nullptr; }
   const std::string& path() const { return path_; }

@@ -31,6 +31,7 @@ struct NodeOptions {
   int mesh_max_count{};        ///< auto mode draws per-domino meshes up to this count (-)
   bool record{};               ///< record a bag from the start
   std::string bag;             ///< bag path (relative: to the node's working directory)
+  bool record_overwrite{};     ///< recording may replace an existing file at bag (else refused)
   bool shutdown_on_finish{};   ///< exit once the wave has finished (for batch runs)
   double clock_start{};        ///< ROS time of the first episode's start (s)
   /// without sleeping, the wave has finished once the kinetic energy stays below this for
