@@ -28,6 +28,34 @@ tail -3 "$tmp/live.txt"
 if timeout 30 python3 "$repo/scripts/restart_and_wait.py" --spacing -1 >"$tmp/bad.txt" 2>&1; then fail "bad restart accepted"; fi
 grep -q "spacing_ratio" "$tmp/bad.txt" || { cat "$tmp/bad.txt"; fail "message does not name the field"; }
 
+# documented exit codes and one-line messages, no traceback:
+# --once on a scene whose wave has finished: exit 4 at once, saying so
+code=0; timeout 30 python3 "$repo/scripts/live_wave_speed.py" --once >"$tmp/fin.txt" 2>&1 || code=$?
+cat "$tmp/fin.txt"
+[ "$code" -eq 4 ] || fail "live_wave_speed.py --once on a finished scene: exit $code, documented 4"
+grep -q "finished already" "$tmp/fin.txt" || fail "no 'finished already' message"
+# a master but no such node: exit 3 within --connect-timeout
+for c in restart_and_wait live_wave_speed; do
+  extra=(); [ "$c" = live_wave_speed ] && extra=(--once)
+  code=0; t0=$(date +%s)
+  timeout 30 python3 "$repo/scripts/$c.py" --node /no_such_node --connect-timeout 2 "${extra[@]}" >"$tmp/nonode.txt" 2>&1 || code=$?
+  cat "$tmp/nonode.txt"
+  [ "$code" -eq 3 ] || fail "$c.py without a node: exit $code, documented 3"
+  grep -q "Traceback" "$tmp/nonode.txt" && fail "$c.py without a node printed a traceback"
+  grep -q "no_such_node" "$tmp/nonode.txt" || fail "$c.py: message does not name the node"
+  [ $(( $(date +%s) - t0 )) -le 15 ] || fail "$c.py took longer than its --connect-timeout"
+done
+# no master at all: exit 3, naming the master URI
+dead=http://127.0.0.1:$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
+for c in restart_and_wait live_wave_speed; do
+  code=0
+  ROS_MASTER_URI=$dead timeout 30 python3 "$repo/scripts/$c.py" --connect-timeout 2 >"$tmp/nomaster.txt" 2>&1 || code=$?
+  cat "$tmp/nomaster.txt"
+  [ "$code" -eq 3 ] || fail "$c.py without a master: exit $code, documented 3"
+  grep -q "Traceback" "$tmp/nomaster.txt" && fail "$c.py without a master printed a traceback"
+  grep -q "no ROS master at $dead" "$tmp/nomaster.txt" || fail "$c.py: message does not name the master"
+done
+
 # stop recording, then the bag reader: CSV rows and a plot
 rosservice call /domino_sim/record "data: false" >/dev/null
 python3 "$repo/scripts/wave_speed_from_bag.py" "$tmp/clients.bag" --csv "$tmp/s.csv" --png "$tmp/s.png" \
