@@ -5,13 +5,13 @@
 real_time_factor: 1.0      # simulated seconds per wall second; 0 = as fast as possible (-); [0, 1000]
 tf_rate: 60.0              # TF, markers and /clock rate, in simulated time (Hz); [1, 1000]
 state_rate: 10.0           # wave_state rate, in simulated time (Hz); [0.1, 100]
-tf_refresh_period: 1.0     # every frame is republished this often, moved or not, in simulated and in wall time (s); [0.01, 100]
+tf_refresh_period: 1.0     # every frame and every marker (floor, dominoes) is republished this often, moved or not, in simulated and in wall time: a bag played from the middle or a late viewer has the whole scene within this (s); [0.01, 100]
 auto_push: true            # start with domino 1 pushed by omega0; false: call ~push (-); true|false
 floor_events: true         # publish domino-floor contact events too (-); true|false
 contact_markers: false     # draw the current contact points (-); true|false
-marker_mode: auto          # mesh: one mesh per domino, shared: one STL file per shape, box; auto: mesh up to mesh_max_count (-); auto|mesh|shared|box
+marker_mode: auto          # mesh: one inline mesh per domino, shared: one local STL file per shape (same machine only; the node's bag gets the mesh inline), box; auto: mesh up to mesh_max_count, then box (-); auto|mesh|shared|box
 mesh_resolution: 8         # cells per box-face edge of a domino mesh, 12 n^2 triangles (-); [1, 32]
-mesh_max_count: 200        # auto draws per-domino meshes up to this many dominoes, then shared (-); [0, 100000]
+mesh_max_count: 200        # auto draws per-domino meshes up to this many dominoes, then boxes (-); [0, 100000]
 marker_moving_speed: 0.005 # drawn as toppling when its speed or spin times radius exceeds this (m/s); (0, 10]
 marker_standing_tilt: 0.03490658503988659  # drawn as standing below this tilt, 2 degrees (rad); (0, 1.5708]
 record: false              # record a bag from the start; see also the ~record service (-); true|false

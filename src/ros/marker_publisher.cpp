@@ -63,7 +63,8 @@ DominoLook classify(const core::World& w, std::size_t i, double moving_speed, do
   return w.tilt(i) < standing_tilt ? DominoLook::kStanding : DominoLook::kResting;
 }
 
-MarkerPublisher::MarkerPublisher(ros::NodeHandle& pnh, BagRecorder* bag) : bag_(bag) {
+MarkerPublisher::MarkerPublisher(ros::NodeHandle& pnh, BagRecorder* bag)
+    : bag_(bag), bag_topic_(pnh.resolveName("markers")) {
   // a new subscriber gets the whole array from this callback
   auto connect = [this](const ros::SingleSubscriberPublisher& ssp) {
     if (!world_) return;
@@ -122,13 +123,14 @@ void MarkerPublisher::setScene(const core::World& w, const NodeOptions& opt, con
   moving_speed_ = opt.marker_moving_speed;
   standing_tilt_ = opt.marker_standing_tilt;
   mode_ = opt.marker_mode;
-  if (mode_ == "auto") mode_ = static_cast<int>(n) <= opt.mesh_max_count ? "mesh" : "shared";
+  // auto: self-contained markers only (a bag or a remote viewer cannot read a local file)
+  if (mode_ == "auto") mode_ = static_cast<int>(n) <= opt.mesh_max_count ? "mesh" : "box";
   mesh_.clear();
   if (mode_ == "mesh" || mode_ == "shared") {
     const core::TriangleMesh tm = core::superquadricMesh(s, opt.mesh_resolution);
-    if (mode_ == "mesh") {
-      for (int idx : tm.triangles) mesh_.push_back(toPoint(tm.vertices[idx]));
-    } else {
+    // the triangle list: drawn per domino in mesh mode, and what a bag holds in shared mode
+    for (int idx : tm.triangles) mesh_.push_back(toPoint(tm.vertices[idx]));
+    if (mode_ == "shared") {
       // one mesh file shared by every domino of this shape
       const char* home = std::getenv("ROS_HOME");
       std::string dir = std::string(home ? home : "/tmp") + "/domino_sim_meshes";
@@ -183,17 +185,34 @@ void MarkerPublisher::publishAll(const core::World& w, const ros::Time& stamp) {
 
 void MarkerPublisher::send(const visualization_msgs::MarkerArray& a, const ros::Time& stamp) {
   pub_.publish(a);
-  if (bag_) bag_->write("/domino_sim/markers", stamp, a);
+  if (!bag_ || !bag_->isOpen()) return;
+  if (mode_ != "shared") {
+    bag_->write(bag_topic_, stamp, a);
+    return;
+  }
+  // a bag replays on other machines: the shared mesh file goes in as its triangles
+  visualization_msgs::MarkerArray inline_copy = a;
+  for (visualization_msgs::Marker& m : inline_copy.markers) {
+    if (m.type != visualization_msgs::Marker::MESH_RESOURCE) continue;
+    m.type = visualization_msgs::Marker::TRIANGLE_LIST;
+    m.mesh_resource.clear();
+    m.points = mesh_;
+  }
+  bag_->write(bag_topic_, stamp, inline_copy);
 }
 
-std::size_t MarkerPublisher::update(const core::World& w, const ros::Time& stamp, bool contact_markers) {
+std::size_t MarkerPublisher::update(const core::World& w, const ros::Time& stamp, bool contact_markers,
+                                    bool refresh_all) {
   stamp_ = stamp;
   // nobody looks: no work at all (a new subscriber gets the whole array, coloured then)
   if (!wanted()) return 0;
   visualization_msgs::MarkerArray a;
+  // a refresh: the floor and every domino (no DELETEALL), so that a bag played from the
+  // middle or a viewer that joins late draws the whole scene within one refresh period
+  if (refresh_all) a.markers.push_back(floorMarker(stamp));
   for (std::size_t i = 0; i < w.bodyCount(); ++i) {
     const DominoLook l = classify(w, i, moving_speed_, standing_tilt_);
-    if (l == look_[i]) continue;
+    if (l == look_[i] && !refresh_all) continue;
     look_[i] = l;
     a.markers.push_back(dominoMarker(i));
   }

@@ -24,7 +24,7 @@ core::ParamTable<NodeOptions> buildTable() {
   t.real("state_rate", "Hz", B::closed(0.1, 100.0), 10.0, "wave_state rate in simulated time",
          [](auto& o) -> auto& { return o.state_rate; });
   t.real("tf_refresh_period", "s", B::closed(0.01, 100.0), 1.0,
-         "every frame is republished this often (in simulated and in wall time)",
+         "every frame and every marker (floor, dominoes) is republished this often (in simulated and in wall time)",
          [](auto& o) -> auto& { return o.tf_refresh_period; });
   t.boolean("auto_push", true, "start the scene with domino 1 pushed (else call ~push)",
             [](auto& o) -> auto& { return o.auto_push; });
@@ -34,7 +34,7 @@ core::ParamTable<NodeOptions> buildTable() {
             [](auto& o) -> auto& { return o.contact_markers; });
   t.group("markers");
   t.choice("marker_mode", {"auto", "mesh", "shared", "box"}, "auto",
-           "domino drawing: own mesh, one shared mesh file, or boxes (auto: mesh up to mesh_max_count)",
+           "domino drawing: own mesh, one shared local mesh file (bags get the mesh inline), or boxes (auto: mesh up to mesh_max_count, then boxes)",
            [](auto& o) -> auto& { return o.marker_mode; });
   t.integer("mesh_resolution", "-", 1, 32, 8, "cells per box-face edge of a domino mesh (12 n^2 triangles)",
             [](auto& o) -> auto& { return o.mesh_resolution; });

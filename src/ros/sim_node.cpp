@@ -213,9 +213,10 @@ void SimNode::publishFrame(bool refresh_all) {
   const ros::Time stamp = clock_.stamp(t);
   clock_.publish(clock_pub_, t, &bag_);
   tf_.publish(*world_, stamp, refresh_all);
-  markers_.update(*world_, stamp, opt_.contact_markers);
+  markers_.update(*world_, stamp, opt_.contact_markers, refresh_all);
   if (refresh_all) {
-    next_refresh_ = t + opt_.tf_refresh_period;
+    // the sim-time refreshes stay on a grid of tf_refresh_period (no drift by a TF tick each)
+    while (next_refresh_ <= t + 0.5 * cfg_.solver.dt) next_refresh_ += opt_.tf_refresh_period;
     next_refresh_wall_ = ros::WallTime::now() + ros::WallDuration(opt_.tf_refresh_period);
   }
 }

@@ -3,7 +3,10 @@
 // update when it moves), coloured by state (standing, toppling, resting); the floor; and,
 // optionally, the current contact points. A new scene starts with DELETEALL. Nothing is
 // built without a subscriber (or a bag being recorded), and per tick only the dominoes whose
-// colour changed are sent; a new subscriber gets the whole array.
+// colour changed are sent, with a full refresh (floor and every domino) on the node's
+// refresh ticks; a new subscriber gets the whole array. Markers are self-contained (the
+// triangles inline); only an explicit marker_mode shared names a local mesh file, and even
+// then the bag gets the triangles.
 #pragma once
 
 #include <ros/node_handle.h>
@@ -31,8 +34,10 @@ class MarkerPublisher {
   MarkerPublisher(ros::NodeHandle& pnh, BagRecorder* bag);
   /// A new scene: build the domino drawing, send DELETEALL and everything.
   void setScene(const core::World& w, const NodeOptions& opt, const ros::Time& stamp);
-  /// Per TF tick: colours that changed, contact points when enabled. Returns markers sent.
-  std::size_t update(const core::World& w, const ros::Time& stamp, bool contact_markers);
+  /// Per TF tick: colours that changed, contact points when enabled; with refresh_all the
+  /// floor and every domino as well. Returns markers sent.
+  std::size_t update(const core::World& w, const ros::Time& stamp, bool contact_markers,
+                     bool refresh_all = false);
   /// Send the whole array now (e.g. when recording starts).
   void publishAll(const core::World& w, const ros::Time& stamp);
   /// "mesh", "shared" or "box": how dominoes are drawn in this scene.
@@ -47,6 +52,7 @@ class MarkerPublisher {
 
   ros::Publisher pub_;
   BagRecorder* bag_;
+  std::string bag_topic_;  // the resolved topic name, as a bag of a subscriber would have it
   std::string mode_ = "mesh";
   std::vector<geometry_msgs::Point> mesh_;  // triangle list, body frame
   std::string mesh_file_;                   // shared mode: file:// URI of the STL
