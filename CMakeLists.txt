@@ -91,6 +91,7 @@ target_link_libraries(domino_sim_node domino_sim_ros)
 
 catkin_install_python(PROGRAMS
   scripts/restart_and_wait.py scripts/live_wave_speed.py scripts/wave_speed_from_bag.py
+  scripts/frame_origin.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # benchmarks (Google Benchmark)
@@ -114,7 +115,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # the ROS node: rostests, each on rostest's own master (loopback only, see scripts/ros_env.sh)
   find_package(rostest REQUIRED)
-  foreach(t api wave restart pause bag bad_params blowup)
+  foreach(t api wave restart pause bag bad_params blowup two_scenes)
     add_rostest(test/ros/${t}.test DEPENDENCIES domino_sim_node)
   endforeach()
   add_test(NAME test_bag_sigint COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/test_bag_sigint.sh)

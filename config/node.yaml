@@ -9,6 +9,8 @@ tf_refresh_period: 1.0     # every frame and every marker (floor, dominoes) is r
 auto_push: true            # start with domino 1 pushed by omega0; false: call ~push (-); true|false
 floor_events: true         # publish domino-floor contact events too (-); true|false
 contact_markers: false     # draw the current contact points (-); true|false
+frame_prefix: ""           # prefix of every TF frame and marker frame_id, e.g. left/ (left/world, left/domino_3, left/floor); empty: the plain names (-); empty, or letters, digits, _ and / (e.g. left/)
+publish_clock: true        # publish /clock; false for the second of two scenes on one master, whose viewers then use the first's clock (-); true|false
 marker_mode: auto          # mesh: one inline mesh per domino, shared: one local STL file per shape (same machine only; the node's bag gets the mesh inline), box; auto: mesh up to mesh_max_count, then box (-); auto|mesh|shared|box
 mesh_resolution: 8         # cells per box-face edge of a domino mesh, 12 n^2 triangles (-); [1, 32]
 mesh_max_count: 200        # auto draws per-domino meshes up to this many dominoes, then boxes (-); [0, 100000]

@@ -1,7 +1,14 @@
 <?xml version="1.0"?>
 <!-- A domino wave in real time: roslaunch domino_sim wave.launch [arg:=value ...]
-     The node is /domino_sim; its parameters come from config/paper.yaml (scene and physics)
-     and config/node.yaml (publishing), overridden by the arguments below. -->
+     The node is /domino_sim (/<ns>/domino_sim with ns:=...); its parameters come from
+     config/paper.yaml (scene and physics) and config/node.yaml (publishing), overridden by the
+     arguments below. /use_sim_time: set to true (use_sim_time:=false leaves it alone) and left
+     so when the launch ends (roslaunch restores no parameter); on a master of your own, set it
+     back with `rosparam set /use_sim_time false`.
+     Two scenes side by side on one master, in one rviz (fixed frame world):
+       roslaunch domino_sim wave.launch ns:=left frame_prefix:=left/ origin_y:=-0.1
+       roslaunch domino_sim wave.launch ns:=right frame_prefix:=right/ origin_y:=0.1 publish_clock:=false
+     (one /clock only: the second follows the first's; run both at the same real_time_factor). -->
 <launch>
   <arg name="count" default="30" doc="number of dominoes"/>
   <arg name="spacing_ratio" default="1.8" doc="face-to-face gap over thickness, lambda/T, (0, 10]"/>
@@ -17,9 +24,16 @@
   <arg name="config" default="$(find domino_sim)/config/paper.yaml" doc="scene and physics parameters"/>
   <arg name="node_config" default="$(find domino_sim)/config/node.yaml" doc="publishing options"/>
   <arg name="rviz_config" default="$(find domino_sim)/config/wave.rviz"/>
+  <arg name="ns" default="/" doc="namespace of the node (/: /domino_sim; left: /left/domino_sim)"/>
+  <arg name="frame_prefix" default="" doc="prefix of the TF frames and marker frame_ids, e.g. left/ (empty: world, domino_i, floor)"/>
+  <arg name="origin_x" default="0" doc="with a frame_prefix: x of PREFIX/world in world (m), a static transform"/>
+  <arg name="origin_y" default="0" doc="with a frame_prefix: y of PREFIX/world in world (m)"/>
+  <arg name="publish_clock" default="true" doc="publish /clock (false for a second scene on the same master)"/>
+  <arg name="use_sim_time" default="true" doc="set /use_sim_time true (it stays set after the launch); false: leave it alone"/>
 
-  <param name="/use_sim_time" value="true"/>
+  <param if="$(arg use_sim_time)" name="/use_sim_time" value="true"/>
 
+  <group ns="$(arg ns)">
   <node pkg="domino_sim" type="domino_sim_node" name="domino_sim" output="screen" required="true">
     <rosparam file="$(arg config)" command="load"/>
     <rosparam file="$(arg node_config)" command="load"/>
@@ -33,7 +47,13 @@
     <param name="record_overwrite" value="$(arg record_overwrite)"/>
     <param name="auto_push" value="$(arg auto_push)"/>
     <param name="shutdown_on_finish" value="$(arg shutdown_on_finish)"/>
+    <param name="frame_prefix" value="$(arg frame_prefix)" type="str"/>
+    <param name="publish_clock" value="$(arg publish_clock)"/>
   </node>
+  <!-- a prefixed scene's own world, placed in the common world frame -->
+  <node if="$(eval arg('frame_prefix') != '')" pkg="domino_sim" type="frame_origin.py" name="origin"
+        args="$(eval ' '.join([str(arg('origin_x')), str(arg('origin_y')), '0 world', arg('frame_prefix').strip('/') + '/world']))"/>
+  </group>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
 </launch>

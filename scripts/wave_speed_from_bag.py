@@ -17,10 +17,10 @@ import sys
 import rosbag
 
 
-def analyse(bag_path, episode=None):
+def analyse(bag_path, episode=None, node="/domino_sim"):
     first, heights, states = {}, {}, {}
     with rosbag.Bag(bag_path) as bag:
-        for topic, msg, _ in bag.read_messages(topics=["/domino_sim/contact_events", "/domino_sim/wave_state"]):
+        for topic, msg, _ in bag.read_messages(topics=[node + "/contact_events", node + "/wave_state"]):
             if topic.endswith("wave_state"):
                 states[msg.episode] = msg
             elif msg.kind == 0 and msg.body_a > 0 and msg.body_b == msg.body_a + 1:
@@ -29,7 +29,7 @@ def analyse(bag_path, episode=None):
                     first[key] = msg.sim_time
                     heights[key] = msg.height
     if not states:
-        raise SystemExit("%s: no /domino_sim/wave_state messages" % bag_path)
+        raise SystemExit("%s: no %s/wave_state messages (a namespaced node: --node /NS/domino_sim)" % (bag_path, node))
     ep = episode if episode is not None else max(states)
     if ep not in states:
         raise SystemExit("%s: no episode %d (episodes: %s)" % (bag_path, ep, sorted(states)))
@@ -52,11 +52,12 @@ def main():
     p.add_argument("--csv", help="output CSV (default: the bag's name with .csv)")
     p.add_argument("--png", help="output plot (default: the bag's name with .png)")
     p.add_argument("--episode", type=int, help="episode to analyse (default: the last one)")
+    p.add_argument("--node", default="/domino_sim", help="the recording node's name (e.g. /left/domino_sim)")
     args = p.parse_args()
     base = os.path.splitext(args.bag)[0]
     csv_path, png_path = args.csv or base + ".csv", args.png or base + ".png"
 
-    ep, st, t, h, v, v_inf = analyse(args.bag, args.episode)
+    ep, st, t, h, v, v_inf = analyse(args.bag, args.episode, args.node)
     with open(csv_path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["domino", "first_contact_with_next_s", "contact_height_m", "speed_m_s"])

@@ -37,9 +37,10 @@ std::size_t ContactPublisher::publish(const std::vector<core::ContactEvent>& eve
   std::size_t n = 0;
   for (const core::ContactEvent& e : events) {
     const ros::Time stamp = clock.stamp(e.time);
-    const domino_sim::ContactEvent m = toMsg(e, episode, stamp);
+    domino_sim::ContactEvent m = toMsg(e, episode, stamp);
+    m.header.frame_id = world_frame_;
     pub_.publish(m);
-    if (bag_) bag_->write("/domino_sim/contact_events", stamp, m);
+    if (bag_) bag_->write(pub_.getTopic(), stamp, m);
     ++n;
   }
   sent_ += n;

@@ -11,7 +11,7 @@ void EpisodeClock::publish(ros::Publisher& pub, double sim_time, BagRecorder* ba
   last_ = t;
   rosgraph_msgs::Clock msg;
   msg.clock = ros::Time(t);
-  pub.publish(msg);
+  if (pub) pub.publish(msg);  // no publisher: publish_clock false (the bag still gets it)
   if (bag) bag->write("/clock", msg.clock, msg);
 }
 

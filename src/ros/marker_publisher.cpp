@@ -40,10 +40,11 @@ geometry_msgs::Point toPoint(const core::Vec3& v) {
   return p;
 }
 
-// a marker in the world frame
-visualization_msgs::Marker worldMarker(const std::string& ns, int type, const ros::Time& stamp) {
+// a marker in the (prefixed) world frame
+visualization_msgs::Marker worldMarker(const std::string& prefix, const std::string& ns, int type,
+                                       const ros::Time& stamp) {
   visualization_msgs::Marker m;
-  m.header.frame_id = "world";
+  m.header.frame_id = prefix + "world";
   m.header.stamp = stamp;
   m.ns = ns;
   m.id = 0;
@@ -75,7 +76,7 @@ MarkerPublisher::MarkerPublisher(ros::NodeHandle& pnh, BagRecorder* bag)
 
 visualization_msgs::Marker MarkerPublisher::dominoMarker(std::size_t i) const {
   visualization_msgs::Marker m;
-  m.header.frame_id = dominoFrame(i);
+  m.header.frame_id = dominoFrame(prefix_, i);
   // stamp 0: "the latest transform", so that a viewer draws a domino as soon as it knows its
   // frame (a sleeping domino's frame is only refreshed once a second); it is frame-locked
   m.header.stamp = ros::Time(0);
@@ -103,7 +104,7 @@ visualization_msgs::Marker MarkerPublisher::dominoMarker(std::size_t i) const {
 }
 
 visualization_msgs::Marker MarkerPublisher::floorMarker(const ros::Time& stamp) const {
-  visualization_msgs::Marker m = worldMarker("floor", visualization_msgs::Marker::CUBE, stamp);
+  visualization_msgs::Marker m = worldMarker(prefix_, "floor", visualization_msgs::Marker::CUBE, stamp);
   const double margin = 0.1;
   m.pose.position.x = 0.5 * (row_start_ + row_end_);
   m.pose.position.z = -0.0005;
@@ -166,7 +167,7 @@ visualization_msgs::MarkerArray MarkerPublisher::fullArray(const core::World& w,
   visualization_msgs::MarkerArray a;
   if (delete_all) {
     visualization_msgs::Marker d;
-    d.header.frame_id = "world";
+    d.header.frame_id = prefix_ + "world";
     d.header.stamp = stamp;
     d.action = visualization_msgs::Marker::DELETEALL;
     a.markers.push_back(d);
@@ -217,7 +218,7 @@ std::size_t MarkerPublisher::update(const core::World& w, const ros::Time& stamp
     a.markers.push_back(dominoMarker(i));
   }
   if (contact_markers || had_contacts_) {
-    visualization_msgs::Marker m = worldMarker("contacts", visualization_msgs::Marker::SPHERE_LIST, stamp);
+    visualization_msgs::Marker m = worldMarker(prefix_, "contacts", visualization_msgs::Marker::SPHERE_LIST, stamp);
     if (!contact_markers) m.action = visualization_msgs::Marker::DELETE;
     m.scale.x = m.scale.y = m.scale.z = 0.003;
     m.color = rgba(0.9, 0.1, 0.1);

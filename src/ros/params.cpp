@@ -32,6 +32,11 @@ core::ParamTable<NodeOptions> buildTable() {
             [](auto& o) -> auto& { return o.floor_events; });
   t.boolean("contact_markers", false, "draw the current contact points",
             [](auto& o) -> auto& { return o.contact_markers; });
+  t.text("frame_prefix", "empty, or letters, digits, _ and / (e.g. left/)", "",
+         "prefix of every TF frame and marker frame_id (left/: left/world, left/domino_3, left/floor); empty: the plain names",
+         [](auto& o) -> auto& { return o.frame_prefix; });
+  t.boolean("publish_clock", true, "publish /clock (false: another node's clock drives this one's viewers)",
+            [](auto& o) -> auto& { return o.publish_clock; });
   t.group("markers");
   t.choice("marker_mode", {"auto", "mesh", "shared", "box"}, "auto",
            "domino drawing: own mesh, one shared local mesh file (bags get the mesh inline), or boxes (auto: mesh up to mesh_max_count, then boxes)",
@@ -127,6 +132,23 @@ const std::vector<core::ParamInfo>& nodeOptionTable() { return nodeParamTable().
 
 std::string validateOptions(const NodeOptions& o) { return nodeParamTable().validate(o); }
 
+std::string normalizeFramePrefix(std::string* prefix) {
+  std::string p = *prefix;
+  while (!p.empty() && p.front() == '/') p.erase(0, 1);
+  if (!p.empty() && p.back() != '/') p += '/';
+  const bool bad = p.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_/") !=
+                       std::string::npos ||
+                   p.find("//") != std::string::npos;
+  if (bad) {
+    const std::string err = "frame_prefix: '" + *prefix +
+                            "' is not allowed; allowed empty, or letters, digits, _ and / (e.g. left/)";
+    prefix->clear();
+    return err;
+  }
+  *prefix = p;
+  return "";
+}
+
 void loadParams(const ros::NodeHandle& pnh, core::SimConfig* cfg, NodeOptions* opt,
                 std::vector<std::string>* errors, std::vector<std::string>* warnings) {
   std::set<std::string> known;
@@ -139,6 +161,9 @@ void loadParams(const ros::NodeHandle& pnh, core::SimConfig* cfg, NodeOptions* o
   }
   // the node's own options
   loadTable(pnh, nodeParamTable(), opt, &known, errors, warnings);
+
+  const std::string fp_err = normalizeFramePrefix(&opt->frame_prefix);
+  if (!fp_err.empty()) errors->push_back(fp_err + "; keeping ''");
 
   // unknown private keys (dynamic_reconfigure's own entries are expected)
   std::vector<std::string> names;

@@ -49,8 +49,11 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   for (const std::string& e : param_errors_) ROS_ERROR_STREAM("domino_sim: " << e);
   for (const std::string& w : param_warnings_) ROS_WARN_STREAM("domino_sim: " << w);
   clock_ = EpisodeClock(opt_.clock_start);
+  tf_.setFramePrefix(opt_.frame_prefix);
+  markers_.setFramePrefix(opt_.frame_prefix);
+  contacts_.setFramePrefix(opt_.frame_prefix);
 
-  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 100);
+  if (opt_.publish_clock) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 100);
   state_pub_ = pnh_.advertise<domino_sim::WaveState>("wave_state", 10, true);
   srv_restart_ = pnh_.advertiseService("restart", &SimNode::onRestart, this);
   srv_pause_ = pnh_.advertiseService("pause", &SimNode::onPause, this);
@@ -258,7 +261,7 @@ void SimNode::publishState() {
   }
   domino_sim::WaveState m;
   m.header.stamp = clock_.stamp(t);
-  m.header.frame_id = "world";
+  m.header.frame_id = opt_.frame_prefix + "world";
   m.episode = episode_;
   m.sim_time = t;
   m.real_time_factor = achieved_rtf_;
@@ -286,7 +289,7 @@ void SimNode::publishState() {
   m.squareness.assign(cfg_.domino.squareness.begin(), cfg_.domino.squareness.end());
   m.pitch = w.scene().pitch;
   state_pub_.publish(m);
-  bag_.write("/domino_sim/wave_state", m.header.stamp, m);
+  bag_.write(state_pub_.getTopic(), m.header.stamp, m);
 }
 
 std::string SimNode::applyRestart(const Restart::Request& req, core::SimConfig* cfg) const {

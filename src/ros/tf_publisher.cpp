@@ -25,8 +25,8 @@ std::size_t TfPublisher::publish(const core::World& w, const ros::Time& stamp, b
     if (!moved && !refresh_all) continue;
     geometry_msgs::TransformStamped t;
     t.header.stamp = stamp;
-    t.header.frame_id = "world";
-    t.child_frame_id = dominoFrame(i);
+    t.header.frame_id = prefix_ + "world";
+    t.child_frame_id = dominoFrame(prefix_, i);
     t.transform.translation.x = st.x[i].x();
     t.transform.translation.y = st.x[i].y();
     t.transform.translation.z = st.x[i].z();
@@ -53,8 +53,8 @@ std::size_t TfPublisher::publish(const core::World& w, const ros::Time& stamp, b
 void TfPublisher::publishStatic(const ros::Time& stamp) {
   geometry_msgs::TransformStamped t;
   t.header.stamp = stamp;
-  t.header.frame_id = "world";
-  t.child_frame_id = "floor";
+  t.header.frame_id = prefix_ + "world";
+  t.child_frame_id = prefix_ + "floor";
   t.transform.rotation.w = 1.0;
   static_br_.sendTransform(t);
   if (bag_ && bag_->isOpen()) {

@@ -98,3 +98,24 @@ TEST(NodeOptions, TypedSetKeepsTheOptionsOnFailure) {
   EXPECT_EQ(o.mesh_resolution, 4);
   EXPECT_EQ(o.bag, "domino_sim.bag");
 }
+
+TEST(NodeOptions, FramePrefixIsNormalisedOrRefusedByName) {
+  std::string p = "left";
+  EXPECT_EQ(normalizeFramePrefix(&p), "");
+  EXPECT_EQ(p, "left/");
+  p = "/scenes/left/";
+  EXPECT_EQ(normalizeFramePrefix(&p), "");
+  EXPECT_EQ(p, "scenes/left/");
+  p = "";
+  EXPECT_EQ(normalizeFramePrefix(&p), "");
+  EXPECT_EQ(p, "");
+  p = "left side";
+  EXPECT_EQ(normalizeFramePrefix(&p),
+            "frame_prefix: 'left side' is not allowed; allowed empty, or letters, digits, _ and / (e.g. left/)");
+  EXPECT_EQ(p, "");
+  p = "a//b";
+  EXPECT_NE(normalizeFramePrefix(&p), "");
+  EXPECT_EQ(p, "");
+  EXPECT_EQ(NodeOptions().frame_prefix, "");
+  EXPECT_TRUE(NodeOptions().publish_clock);
+}

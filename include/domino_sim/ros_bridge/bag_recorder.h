@@ -4,6 +4,7 @@
 #pragma once
 
 #include <ros/message_traits.h>
+#include <ros/this_node.h>
 #include <ros/time.h>
 #include <rosbag/bag.h>
 
@@ -40,7 +41,7 @@ class BagRecorder {
         (*header)["md5sum"] = ros::message_traits::md5sum<M>();
         (*header)["message_definition"] = ros::message_traits::definition<M>();
         (*header)["latching"] = "1";
-        (*header)["callerid"] = "/domino_sim";
+        (*header)["callerid"] = ros::this_node::getName();
         bag_->write(topic, stamp, msg, header);
       } else {
         bag_->write(topic, stamp, msg);

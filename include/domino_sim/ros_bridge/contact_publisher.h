@@ -25,12 +25,15 @@ class ContactPublisher {
   std::size_t publish(const std::vector<core::ContactEvent>& events, std::uint32_t episode,
                       const EpisodeClock& clock);
   std::uint64_t sent() const { return sent_; }
+  /// TF frame prefix (frame_prefix option): events are in <prefix>world.
+  void setFramePrefix(const std::string& prefix) { world_frame_ = prefix + "world"; }
   void resetCount() { sent_ = 0; }
 
  private:
   ros::Publisher pub_;
   BagRecorder* bag_;
   std::uint64_t sent_ = 0;
+  std::string world_frame_ = "world";
 };
 
 }  // namespace ros_bridge

@@ -17,7 +17,8 @@ class EpisodeClock {
   ros::Time stamp(double sim_time) const { return ros::Time(base_ + sim_time); }
   /// The next episode starts gap seconds after the latest time published.
   void newEpisode(double gap) { base_ = std::max(base_, last_) + gap; }
-  /// Publish /clock for sim_time if it is later than the last one.
+  /// Publish /clock for sim_time if it is later than the last one (to the bag only when pub
+  /// is empty).
   void publish(ros::Publisher& pub, double sim_time, BagRecorder* bag);
   double last() const { return last_; }
 

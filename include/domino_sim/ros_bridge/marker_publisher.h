@@ -40,6 +40,8 @@ class MarkerPublisher {
                      bool refresh_all = false);
   /// Send the whole array now (e.g. when recording starts).
   void publishAll(const core::World& w, const ros::Time& stamp);
+  /// Frame prefix (frame_prefix option): markers in <prefix>world and <prefix>domino_<i>.
+  void setFramePrefix(const std::string& prefix) { prefix_ = prefix; }
   /// "mesh", "shared" or "box": how dominoes are drawn in this scene.
   const std::string& mode() const { return mode_; }
 
@@ -52,7 +54,8 @@ class MarkerPublisher {
 
   ros::Publisher pub_;
   BagRecorder* bag_;
-  std::string bag_topic_;  // the resolved topic name, as a bag of a subscriber would have it
+  std::string bag_topic_;
+  std::string prefix_;  // frame prefix  // the resolved topic name, as a bag of a subscriber would have it
   std::string mode_ = "mesh";
   std::vector<geometry_msgs::Point> mesh_;  // triangle list, body frame
   std::string mesh_file_;                   // shared mode: file:// URI of the STL

@@ -32,6 +32,8 @@ struct NodeOptions {
   bool record{};               ///< record a bag from the start
   std::string bag;             ///< bag path (relative: to the node's working directory)
   bool record_overwrite{};     ///< recording may replace an existing file at bag (else refused)
+  std::string frame_prefix;    ///< prefix of every TF frame and marker frame_id ("" or "left/")
+  bool publish_clock{};        ///< publish /clock (false: another node's clock is used)
   bool shutdown_on_finish{};   ///< exit once the wave has finished (for batch runs)
   double clock_start{};        ///< ROS time of the first episode's start (s)
   /// without sleeping, the wave has finished once the kinetic energy stays below this for
@@ -54,6 +56,11 @@ using OptionInfo = core::ParamInfo;
 /// unknown private keys are errors too. Retired keys (pair_window) add a warning to *warnings.
 void loadParams(const ros::NodeHandle& pnh, core::SimConfig* cfg, NodeOptions* opt,
                 std::vector<std::string>* errors, std::vector<std::string>* warnings = nullptr);
+
+/// frame_prefix as used: leading '/' dropped, a trailing '/' added ("left" -> "left/"). A
+/// prefix with other characters than letters, digits, _ and / (or "//") is cleared and the
+/// message names the key, the value and what is allowed; else "".
+std::string normalizeFramePrefix(std::string* prefix);
 
 /// Check node options against the table; "" when usable, else a message naming the key and range.
 std::string validateOptions(const NodeOptions& opt);

@@ -17,6 +17,8 @@ namespace domino_sim {
 namespace ros_bridge {
 
 std::string dominoFrame(std::size_t i);  ///< "domino_<i+1>"
+/// With the frame_prefix option: prefix + "domino_<i+1>" (prefix "" or ending in '/').
+inline std::string dominoFrame(const std::string& prefix, std::size_t i) { return prefix + dominoFrame(i); }
 
 class TfPublisher {
  public:
@@ -26,11 +28,14 @@ class TfPublisher {
   /// Returns the number of transforms sent (0: nothing moved, or the stamp did not advance).
   std::size_t publish(const core::World& w, const ros::Time& stamp, bool refresh_all);
   void publishStatic(const ros::Time& stamp);
+  /// Frame prefix (frame_prefix option): <prefix>world, <prefix>domino_<i>, <prefix>floor.
+  void setFramePrefix(const std::string& prefix) { prefix_ = prefix; }
 
  private:
   tf2_ros::TransformBroadcaster br_;
   tf2_ros::StaticTransformBroadcaster static_br_;
   BagRecorder* bag_;
+  std::string prefix_;
   std::vector<core::Vec3> last_x_;
   std::vector<core::Quat> last_q_;
   std::vector<std::uint8_t> sent_;
