@@ -9,8 +9,13 @@ endif()
 option(DOMINO_SIM_NATIVE "compile the DEM core with -march=native" OFF)
 
 # catkin snapshots the devel environment at configure time; without this directory the
-# snapshot has an empty PYTHONPATH and Python rostests cannot import domino_sim (P3).
-file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/devel/lib/python3/dist-packages)
+# snapshot has an empty PYTHONPATH and Python rostests cannot import domino_sim (P3). The
+# devel space is build/devel here, <ws>/devel in a catkin workspace (CATKIN_DEVEL_PREFIX).
+if(DEFINED CATKIN_DEVEL_PREFIX)
+  file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/python3/dist-packages)
+else()
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/devel/lib/python3/dist-packages)
+endif()
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp rospy std_msgs std_srvs geometry_msgs visualization_msgs rosgraph_msgs
@@ -94,6 +99,24 @@ catkin_install_python(PROGRAMS
   scripts/frame_origin.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
+# ---------------------------------------------------------------------------
+# install space: `cmake --build build --target install` (or catkin_make install) gives a
+# prefix from which `source <prefix>/setup.bash; roslaunch domino_sim wave.launch` runs
+# (msg/srv and the dynamic_reconfigure code install themselves, package.xml too)
+# installed binaries find the package's libraries without LD_LIBRARY_PATH (lib/domino_sim/x
+# -> lib/, the libraries next to each other), so the prefix can also be used unsourced
+set_target_properties(domino_sim_node domino_run PROPERTIES INSTALL_RPATH "\$ORIGIN/..")
+set_target_properties(domino_sim_ros PROPERTIES INSTALL_RPATH "\$ORIGIN")
+install(TARGETS domino_sim_node domino_run
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS domino_sim_core domino_sim_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/domino_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+# config/: paper.yaml (domino_run's default, found next to the installed executable),
+# node.yaml, wave.rviz; launch/; the .cfg
+install(DIRECTORY config launch cfg DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 # benchmarks (Google Benchmark)
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
@@ -126,6 +149,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_node_options PRIVATE DOMINO_SIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   # user-facing scripts keep the user's ROS_MASTER_URI / ROS_IP / ROS_HOSTNAME / ROS_HOME
   add_test(NAME test_ros_env COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/test_ros_env.sh)
+  # the catkin workspace flow (catkin_make, rosrun) and its install space (catkin_make
+  # install, roslaunch and domino_run from it): a build of its own, so it runs alone
+  add_test(NAME test_deploy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/test_deploy.sh)
+  set_tests_properties(test_deploy PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
   add_test(NAME test_rviz_snapshot COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh bash ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/test_rviz_snapshot.sh)
   # the batch tool's command line and JSON contract
   add_test(NAME test_domino_run_cli

@@ -3,6 +3,10 @@
 // Keys override config/paper.yaml (or --config FILE); see --list for every key. Retired keys
 // (pair_window) are accepted with a warning on stderr.
 // Exit status: 0 done, 2 bad input, 3 numerical blow-up (the JSON then says why).
+#include <limits.h>
+#include <stdlib.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -20,9 +24,28 @@
 
 namespace {
 
+bool isFile(const std::string& p) { return !p.empty() && std::ifstream(p).good(); }
+
+// The package's config/paper.yaml: in an install space or a devel space next to the
+// executable (<prefix>/lib/domino_sim/domino_run -> <prefix>/share/domino_sim/config/), else
+// the source tree this binary was built from (devel spaces share no config).
+std::string defaultConfigPath() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  if (n > 0) {
+    const std::string exe(buf, static_cast<std::size_t>(n));
+    const std::string dir = exe.substr(0, exe.find_last_of('/'));
+    const std::string shared = dir + "/../../share/domino_sim/config/paper.yaml";
+    char real[4096];
+    if (isFile(shared) && realpath(shared.c_str(), real)) return real;
+  }
+  return DOMINO_SIM_DEFAULT_CONFIG;
+}
+
 void usage(std::ostream& os) {
   os << "usage: domino_run [--config FILE] [--json FILE] [--quiet] [--list|--list-json|--list-markdown] key=value ...\n"
-        "  --config FILE  base parameters (default: the package's config/paper.yaml)\n"
+        "  --config FILE  base parameters (default: the package's config/paper.yaml, here\n"
+        "                 " << defaultConfigPath() << ")\n"
         "  --json FILE    write the measurements and parameters as JSON\n"
         "  --quiet        no summary on stdout\n"
         "  --list         print every key with unit, range and meaning, then exit\n"
@@ -35,7 +58,7 @@ void usage(std::ostream& os) {
 
 int main(int argc, char** argv) {
   using namespace domino_sim;
-  std::string config_path = DOMINO_SIM_DEFAULT_CONFIG;
+  std::string config_path = defaultConfigPath();
   std::string json_path;
   bool quiet = false;
   std::vector<std::string> kv;
