@@ -176,7 +176,10 @@ void EpisodeRunner::checkEnd() {
 void EpisodeRunner::emitFrame(bool refresh_all) {
   sink_->onFrame(*world_, refresh_all);
   if (refresh_all) {
-    next_refresh_ = world_->time() + opt_.refresh_period;
+    // the simulated-time refreshes stay on a grid of refresh_period (no drift by a frame each)
+    const double t = world_->time() + 0.5 * cfg_.solver.dt;
+    if (next_refresh_ <= t)
+      next_refresh_ += opt_.refresh_period * std::max(1.0, std::ceil((t - next_refresh_) / opt_.refresh_period));
     next_refresh_wall_ = clock_() + opt_.refresh_period;
   }
 }

@@ -40,10 +40,11 @@ geometry_msgs::Point toPoint(const core::Vec3& v) {
   return p;
 }
 
-// a marker in the world frame
-visualization_msgs::Marker worldMarker(const std::string& ns, int type, const ros::Time& stamp) {
+// a marker in the (prefixed) world frame
+visualization_msgs::Marker worldMarker(const std::string& prefix, const std::string& ns, int type,
+                                       const ros::Time& stamp) {
   visualization_msgs::Marker m;
-  m.header.frame_id = "world";
+  m.header.frame_id = prefix + "world";
   m.header.stamp = stamp;
   m.ns = ns;
   m.id = 0;
@@ -63,7 +64,8 @@ DominoLook classify(const core::World& w, std::size_t i, double moving_speed, do
   return w.tilt(i) < standing_tilt ? DominoLook::kStanding : DominoLook::kResting;
 }
 
-MarkerPublisher::MarkerPublisher(ros::NodeHandle& pnh, BagRecorder* bag) : bag_(bag) {
+MarkerPublisher::MarkerPublisher(ros::NodeHandle& pnh, BagRecorder* bag)
+    : bag_(bag), bag_topic_(pnh.resolveName("markers")) {
   // a new subscriber gets the whole array from this callback
   auto connect = [this](const ros::SingleSubscriberPublisher& ssp) {
     if (!world_) return;
@@ -74,7 +76,7 @@ MarkerPublisher::MarkerPublisher(ros::NodeHandle& pnh, BagRecorder* bag) : bag_(
 
 visualization_msgs::Marker MarkerPublisher::dominoMarker(std::size_t i) const {
   visualization_msgs::Marker m;
-  m.header.frame_id = dominoFrame(i);
+  m.header.frame_id = dominoFrame(prefix_, i);
   // stamp 0: "the latest transform", so that a viewer draws a domino as soon as it knows its
   // frame (a sleeping domino's frame is only refreshed once a second); it is frame-locked
   m.header.stamp = ros::Time(0);
@@ -102,7 +104,7 @@ visualization_msgs::Marker MarkerPublisher::dominoMarker(std::size_t i) const {
 }
 
 visualization_msgs::Marker MarkerPublisher::floorMarker(const ros::Time& stamp) const {
-  visualization_msgs::Marker m = worldMarker("floor", visualization_msgs::Marker::CUBE, stamp);
+  visualization_msgs::Marker m = worldMarker(prefix_, "floor", visualization_msgs::Marker::CUBE, stamp);
   const double margin = 0.1;
   m.pose.position.x = 0.5 * (row_start_ + row_end_);
   m.pose.position.z = -0.0005;
@@ -122,13 +124,14 @@ void MarkerPublisher::setScene(const core::World& w, const NodeOptions& opt, con
   moving_speed_ = opt.marker_moving_speed;
   standing_tilt_ = opt.marker_standing_tilt;
   mode_ = opt.marker_mode;
-  if (mode_ == "auto") mode_ = static_cast<int>(n) <= opt.mesh_max_count ? "mesh" : "shared";
+  // auto: self-contained markers only (a bag or a remote viewer cannot read a local file)
+  if (mode_ == "auto") mode_ = static_cast<int>(n) <= opt.mesh_max_count ? "mesh" : "box";
   mesh_.clear();
   if (mode_ == "mesh" || mode_ == "shared") {
     const core::TriangleMesh tm = core::superquadricMesh(s, opt.mesh_resolution);
-    if (mode_ == "mesh") {
-      for (int idx : tm.triangles) mesh_.push_back(toPoint(tm.vertices[idx]));
-    } else {
+    // the triangle list: drawn per domino in mesh mode, and what a bag holds in shared mode
+    for (int idx : tm.triangles) mesh_.push_back(toPoint(tm.vertices[idx]));
+    if (mode_ == "shared") {
       // one mesh file shared by every domino of this shape
       const char* home = std::getenv("ROS_HOME");
       std::string dir = std::string(home ? home : "/tmp") + "/domino_sim_meshes";
@@ -164,7 +167,7 @@ visualization_msgs::MarkerArray MarkerPublisher::fullArray(const core::World& w,
   visualization_msgs::MarkerArray a;
   if (delete_all) {
     visualization_msgs::Marker d;
-    d.header.frame_id = "world";
+    d.header.frame_id = prefix_ + "world";
     d.header.stamp = stamp;
     d.action = visualization_msgs::Marker::DELETEALL;
     a.markers.push_back(d);
@@ -183,22 +186,39 @@ void MarkerPublisher::publishAll(const core::World& w, const ros::Time& stamp) {
 
 void MarkerPublisher::send(const visualization_msgs::MarkerArray& a, const ros::Time& stamp) {
   pub_.publish(a);
-  if (bag_) bag_->write("/domino_sim/markers", stamp, a);
+  if (!bag_ || !bag_->isOpen()) return;
+  if (mode_ != "shared") {
+    bag_->write(bag_topic_, stamp, a);
+    return;
+  }
+  // a bag replays on other machines: the shared mesh file goes in as its triangles
+  visualization_msgs::MarkerArray inline_copy = a;
+  for (visualization_msgs::Marker& m : inline_copy.markers) {
+    if (m.type != visualization_msgs::Marker::MESH_RESOURCE) continue;
+    m.type = visualization_msgs::Marker::TRIANGLE_LIST;
+    m.mesh_resource.clear();
+    m.points = mesh_;
+  }
+  bag_->write(bag_topic_, stamp, inline_copy);
 }
 
-std::size_t MarkerPublisher::update(const core::World& w, const ros::Time& stamp, bool contact_markers) {
+std::size_t MarkerPublisher::update(const core::World& w, const ros::Time& stamp, bool contact_markers,
+                                    bool refresh_all) {
   stamp_ = stamp;
   // nobody looks: no work at all (a new subscriber gets the whole array, coloured then)
   if (!wanted()) return 0;
   visualization_msgs::MarkerArray a;
+  // a refresh: the floor and every domino (no DELETEALL), so that a bag played from the
+  // middle or a viewer that joins late draws the whole scene within one refresh period
+  if (refresh_all) a.markers.push_back(floorMarker(stamp));
   for (std::size_t i = 0; i < w.bodyCount(); ++i) {
     const DominoLook l = classify(w, i, moving_speed_, standing_tilt_);
-    if (l == look_[i]) continue;
+    if (l == look_[i] && !refresh_all) continue;
     look_[i] = l;
     a.markers.push_back(dominoMarker(i));
   }
   if (contact_markers || had_contacts_) {
-    visualization_msgs::Marker m = worldMarker("contacts", visualization_msgs::Marker::SPHERE_LIST, stamp);
+    visualization_msgs::Marker m = worldMarker(prefix_, "contacts", visualization_msgs::Marker::SPHERE_LIST, stamp);
     if (!contact_markers) m.action = visualization_msgs::Marker::DELETE;
     m.scale.x = m.scale.y = m.scale.z = 0.003;
     m.color = rgba(0.9, 0.1, 0.1);

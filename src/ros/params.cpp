@@ -24,7 +24,7 @@ core::ParamTable<NodeOptions> buildTable() {
   t.real("state_rate", "Hz", B::closed(0.1, 100.0), 10.0, "wave_state rate in simulated time",
          [](auto& o) -> auto& { return o.state_rate; });
   t.real("tf_refresh_period", "s", B::closed(0.01, 100.0), 1.0,
-         "every frame is republished this often (in simulated and in wall time)",
+         "every frame and every marker (floor, dominoes) is republished this often (in simulated and in wall time)",
          [](auto& o) -> auto& { return o.tf_refresh_period; });
   t.boolean("auto_push", true, "start the scene with domino 1 pushed (else call ~push)",
             [](auto& o) -> auto& { return o.auto_push; });
@@ -32,9 +32,14 @@ core::ParamTable<NodeOptions> buildTable() {
             [](auto& o) -> auto& { return o.floor_events; });
   t.boolean("contact_markers", false, "draw the current contact points",
             [](auto& o) -> auto& { return o.contact_markers; });
+  t.text("frame_prefix", "empty, or letters, digits, _ and / (e.g. left/)", "",
+         "prefix of every TF frame and marker frame_id (left/: left/world, left/domino_3, left/floor); empty: the plain names",
+         [](auto& o) -> auto& { return o.frame_prefix; });
+  t.boolean("publish_clock", true, "publish /clock (false: another node's clock drives this one's viewers)",
+            [](auto& o) -> auto& { return o.publish_clock; });
   t.group("markers");
   t.choice("marker_mode", {"auto", "mesh", "shared", "box"}, "auto",
-           "domino drawing: own mesh, one shared mesh file, or boxes (auto: mesh up to mesh_max_count)",
+           "domino drawing: own mesh, one shared local mesh file (bags get the mesh inline), or boxes (auto: mesh up to mesh_max_count, then boxes)",
            [](auto& o) -> auto& { return o.marker_mode; });
   t.integer("mesh_resolution", "-", 1, 32, 8, "cells per box-face edge of a domino mesh (12 n^2 triangles)",
             [](auto& o) -> auto& { return o.mesh_resolution; });
@@ -50,6 +55,8 @@ core::ParamTable<NodeOptions> buildTable() {
   t.boolean("record", false, "record a bag from the start", [](auto& o) -> auto& { return o.record; });
   t.text("bag", "a writable file path", "domino_sim.bag", "bag path (relative: to the node's working directory)",
          [](auto& o) -> auto& { return o.bag; });
+  t.boolean("record_overwrite", false, "recording may replace an existing file at bag (else it is refused)",
+            [](auto& o) -> auto& { return o.record_overwrite; });
   t.boolean("shutdown_on_finish", false, "exit once the wave has finished",
             [](auto& o) -> auto& { return o.shutdown_on_finish; });
   t.real("clock_start", "s", B::openLo(0.0, 1e9), 1.0, "ROS time at the start of the first episode",
@@ -126,6 +133,23 @@ const std::vector<core::ParamInfo>& nodeOptionTable() { return nodeParamTable().
 
 std::string validateOptions(const NodeOptions& o) { return nodeParamTable().validate(o); }
 
+std::string normalizeFramePrefix(std::string* prefix) {
+  std::string p = *prefix;
+  while (!p.empty() && p.front() == '/') p.erase(0, 1);
+  if (!p.empty() && p.back() != '/') p += '/';
+  const bool bad = p.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_/") !=
+                       std::string::npos ||
+                   p.find("//") != std::string::npos;
+  if (bad) {
+    const std::string err = "frame_prefix: '" + *prefix +
+                            "' is not allowed; allowed empty, or letters, digits, _ and / (e.g. left/)";
+    prefix->clear();
+    return err;
+  }
+  *prefix = p;
+  return "";
+}
+
 void loadParams(const ros::NodeHandle& pnh, core::SimConfig* cfg, NodeOptions* opt,
                 std::vector<std::string>* errors, std::vector<std::string>* warnings) {
   std::set<std::string> known;
@@ -138,6 +162,9 @@ void loadParams(const ros::NodeHandle& pnh, core::SimConfig* cfg, NodeOptions* o
   }
   // the node's own options
   loadTable(pnh, nodeParamTable(), opt, &known, errors, warnings);
+
+  const std::string fp_err = normalizeFramePrefix(&opt->frame_prefix);
+  if (!fp_err.empty()) errors->push_back(fp_err + "; keeping ''");
 
   // unknown private keys (dynamic_reconfigure's own entries are expected)
   std::vector<std::string> names;

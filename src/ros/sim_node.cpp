@@ -69,8 +69,11 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       if (pnh_.getParam(k, v)) params_at_start_.emplace_back(k, v);
     }
   }
+  tf_.setFramePrefix(opt_.frame_prefix);
+  markers_.setFramePrefix(opt_.frame_prefix);
+  contacts_.setFramePrefix(opt_.frame_prefix);
 
-  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 100);
+  if (opt_.publish_clock) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 100);
   state_pub_ = pnh_.advertise<domino_sim::WaveState>("wave_state", 10, true);
   srv_restart_ = pnh_.advertiseService("restart", &SimNode::onRestart, this);
   srv_pause_ = pnh_.advertiseService("pause", &SimNode::onPause, this);
@@ -80,7 +83,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   srv_record_ = pnh_.advertiseService("record", &SimNode::onRecord, this);
 
   if (opt_.record) {
-    const std::string err = bag_.open(opt_.bag);
+    const std::string err = bag_.open(opt_.bag, opt_.record_overwrite);
     if (err.empty())
       ROS_INFO_STREAM("domino_sim: recording to " << opt_.bag);
     else
@@ -158,7 +161,7 @@ void SimNode::onFrame(const core::World& w, bool refresh_all) {
   const ros::Time stamp = clock_.stamp(t);
   clock_.publish(clock_pub_, t, &bag_);
   tf_.publish(w, stamp, refresh_all);
-  markers_.update(w, stamp, opt_.contact_markers);
+  markers_.update(w, stamp, opt_.contact_markers, refresh_all);
 }
 
 void SimNode::onState(const core::World&) {
@@ -212,7 +215,7 @@ void SimNode::publishState() {
   const double t = w.time();
   domino_sim::WaveState m;
   m.header.stamp = clock_.stamp(t);
-  m.header.frame_id = "world";
+  m.header.frame_id = opt_.frame_prefix + "world";
   m.episode = r.episode();
   m.sim_time = t;
   m.real_time_factor = r.achievedRealTimeFactor();
@@ -243,7 +246,7 @@ void SimNode::publishState() {
   m.end_time = std::isfinite(r.endTime()) ? r.endTime() : 0.0;
   m.pushed = r.pushed();
   state_pub_.publish(m);
-  bag_.write("/domino_sim/wave_state", m.header.stamp, m);
+  bag_.write(state_pub_.getTopic(), m.header.stamp, m);
 }
 
 std::string SimNode::restartFields(const Restart::Request& req, std::vector<core::ParamAssignment>* kv) const {
@@ -350,7 +353,8 @@ bool SimNode::onPush(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& r
 
 std::string SimNode::startRecording() {
   pnh_.param("bag", opt_.bag, opt_.bag);  // the path may have been set since start-up
-  const std::string err = bag_.open(opt_.bag);
+  pnh_.param("record_overwrite", opt_.record_overwrite, opt_.record_overwrite);
+  const std::string err = bag_.open(opt_.bag, opt_.record_overwrite);
   if (!err.empty()) return err;
   // what a reader needs from the start: static TF, every frame, the whole drawing
   const core::World& w = runner_->world();

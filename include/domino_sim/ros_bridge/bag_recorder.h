@@ -4,6 +4,7 @@
 #pragma once
 
 #include <ros/message_traits.h>
+#include <ros/this_node.h>
 #include <ros/time.h>
 #include <rosbag/bag.h>
 
@@ -18,8 +19,9 @@ namespace ros_bridge {
 class BagRecorder {
  public:
   ~BagRecorder() { close(); }
-  /// Start writing path (overwritten). "" on success, else a message naming the path.
-  std::string open(const std::string& path);
+  /// Start writing path. An existing file is refused (left as it is) unless overwrite.
+  /// "" on success, else a message naming the path (and ~record_overwrite when it exists).
+  std::string open(const std::string& path, bool overwrite);
   void close();
   bool isOpen() const { return bag_ != nullptr; }
   const std::string& path() const { return path_; }
@@ -39,7 +41,7 @@ class BagRecorder {
         (*header)["md5sum"] = ros::message_traits::md5sum<M>();
         (*header)["message_definition"] = ros::message_traits::definition<M>();
         (*header)["latching"] = "1";
-        (*header)["callerid"] = "/domino_sim";
+        (*header)["callerid"] = ros::this_node::getName();
         bag_->write(topic, stamp, msg, header);
       } else {
         bag_->write(topic, stamp, msg);

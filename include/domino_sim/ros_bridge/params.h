@@ -31,6 +31,9 @@ struct NodeOptions {
   int mesh_max_count{};        ///< auto mode draws per-domino meshes up to this count (-)
   bool record{};               ///< record a bag from the start
   std::string bag;             ///< bag path (relative: to the node's working directory)
+  bool record_overwrite{};     ///< recording may replace an existing file at bag (else refused)
+  std::string frame_prefix;    ///< prefix of every TF frame and marker frame_id ("" or "left/")
+  bool publish_clock{};        ///< publish /clock (false: another node's clock is used)
   bool shutdown_on_finish{};   ///< exit once the wave has finished (for batch runs)
   double clock_start{};        ///< ROS time of the first episode's start (s)
   /// a domino is drawn as toppling when its speed or its spin times radius exceeds this (m/s)
@@ -50,6 +53,11 @@ using OptionInfo = core::ParamInfo;
 /// unknown private keys are errors too. Retired keys (pair_window) add a warning to *warnings.
 void loadParams(const ros::NodeHandle& pnh, core::SimConfig* cfg, NodeOptions* opt,
                 std::vector<std::string>* errors, std::vector<std::string>* warnings = nullptr);
+
+/// frame_prefix as used: leading '/' dropped, a trailing '/' added ("left" -> "left/"). A
+/// prefix with other characters than letters, digits, _ and / (or "//") is cleared and the
+/// message names the key, the value and what is allowed; else "".
+std::string normalizeFramePrefix(std::string* prefix);
 
 /// Check node options against the table; "" when usable, else a message naming the key and range.
 std::string validateOptions(const NodeOptions& opt);
