@@ -36,6 +36,7 @@
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>parallel</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>

@@ -18,6 +18,8 @@ PKGS=(
   # rviz off-screen, plots
   rviz xvfb xauth libgl1-mesa-dri fonts-dejavu-core imagemagick x11-apps
   python3-matplotlib python3-yaml
+  # the paper reproduction (scripts/reproduce_paper.sh): runs spread over cores and machines
+  parallel
 )
 
 missing=()

@@ -118,6 +118,17 @@ nlohmann::json toJson(const RunResult& r) {
   j["contact_times"] = array(r.metrics.contact_times);
   j["speeds"] = array(r.speeds);
   j["v_inf"] = numberOrNull(r.v_inf);
+  // the paper's literal figure: the time for "a distance of 2 lambda" (lambda the face-to-face
+  // gap), i.e. speeds[] times lambda / (lambda + T) = s / (s + 1); speeds[] is the front's
+  // propagation speed, one pitch (lambda + T) per domino
+  {
+    const double s = r.cfg.scene.spacing_ratio;
+    const double f = s / (s + 1.0);
+    std::vector<double> lit(r.speeds.size());
+    for (std::size_t i = 0; i < lit.size(); ++i) lit[i] = r.speeds[i] * f;
+    j["speeds_2lambda"] = array(lit);
+    j["v_inf_2lambda"] = numberOrNull(r.v_inf * f);
+  }
   j["contact_heights"] = array(r.metrics.contact_heights);
   j["contact_speeds"] = array(r.metrics.contact_speeds);
   j["front"] = r.metrics.front;

@@ -37,13 +37,26 @@ class DominoRunCli(unittest.TestCase):
             self.assertAlmostEqual(j["v_inf"], j["speeds"][14])
             self.assertIn("v_inf", p.stdout)
             self.assertIn("wall", p.stdout)
+            # the paper's literal "2 lambda" figure: speeds[] scaled by s / (s + 1)
+            f = 2.6 / 3.6
+            self.assertEqual(len(j["speeds_2lambda"]), 16)
+            for v, lit in zip(j["speeds"], j["speeds_2lambda"]):
+                if v is None:
+                    self.assertIsNone(lit)
+                else:
+                    self.assertAlmostEqual(lit, v * f, places=12)
+            self.assertAlmostEqual(j["v_inf_2lambda"], j["v_inf"] * f, places=12)
+            self.assertIsNone(j["speeds"][0])
+            self.assertIsNone(j["speeds_2lambda"][0])
 
     def test_v_inf_null_below_17(self):
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "r.json")
             p = run("count=16", "t_end=0.3", "--json", out, "--quiet")
             self.assertEqual(p.returncode, 0, p.stderr)
-            self.assertIsNone(json.load(open(out))["v_inf"])
+            j = json.load(open(out))
+            self.assertIsNone(j["v_inf"])
+            self.assertIsNone(j["v_inf_2lambda"])
             self.assertEqual(p.stdout, "")
 
     def test_bad_input_names_the_key_and_range(self):
