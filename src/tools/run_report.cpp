@@ -62,6 +62,7 @@ RunResult runRow(const core::SimConfig& cfg) {
   const std::size_t n = world.bodyCount();
   auto tilt_deg = [&world](int i) { return world.tilt(i) * 180.0 / M_PI; };
 
+  r.x_start = world.state().x;
   const auto w0 = std::chrono::steady_clock::now();
   const double c0 = cpuSeconds();
   if (sample_every) {
@@ -95,6 +96,8 @@ RunResult runRow(const core::SimConfig& cfg) {
   r.steps = world.state().steps;
   r.sim_time = world.state().time;
   r.metrics = world.metrics();
+  r.x_end = world.state().x;
+  r.q_end = world.state().q;
   r.stats = world.stats();
   r.speeds = core::waveSpeeds(r.metrics.contact_times, r.pitch);
   r.v_inf = core::intrinsicSpeed(r.speeds);
@@ -136,6 +139,15 @@ nlohmann::json toJson(const RunResult& r) {
                    {"reason", core::toString(r.end_at_stop)},
                    {"time", numberOrNull(r.end_time)}};
   j["warnings"] = r.warnings;
+  {
+    // per domino: centre of mass at the start and at the end (m), orientation at the end
+    nlohmann::json xs = nlohmann::json::array(), xe = nlohmann::json::array(),
+                   qe = nlohmann::json::array();
+    for (const core::Vec3& x : r.x_start) xs.push_back({x.x(), x.y(), x.z()});
+    for (const core::Vec3& x : r.x_end) xe.push_back({x.x(), x.y(), x.z()});
+    for (const core::Quat& q : r.q_end) qe.push_back({q.w(), q.x(), q.y(), q.z()});
+    j["bodies"] = {{"x_start", xs}, {"x_end", xe}, {"q_end", qe}};
+  }
   j["pitch"] = r.pitch;
   j["steps"] = r.steps;
   j["sim_time"] = r.sim_time;

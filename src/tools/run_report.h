@@ -33,6 +33,10 @@ struct RunResult {
   core::WaveEnd first_end = core::WaveEnd::kRunning;
   double end_time = core::kNoValue;
   core::WaveEnd end_at_stop = core::WaveEnd::kRunning;
+  /// centre of mass of every domino at the start and at the end of the run (m), and its
+  /// orientation at the end (w, x, y, z)
+  std::vector<core::Vec3> x_start, x_end;
+  std::vector<core::Quat> q_end;
   /// warnings for the user (the wave had not ended at t_end, ...)
   std::vector<std::string> warnings;
 };

@@ -48,6 +48,16 @@ class DominoRunCli(unittest.TestCase):
             self.assertAlmostEqual(j["v_inf_2lambda"], j["v_inf"] * f, places=12)
             self.assertIsNone(j["speeds"][0])
             self.assertIsNone(j["speeds_2lambda"][0])
+            # start and end poses: 17 dominoes along x at the pitch, the end ones toppled
+            b = j["bodies"]
+            self.assertEqual([len(b[k]) for k in ("x_start", "x_end", "q_end")], [17, 17, 17])
+            for i, x in enumerate(b["x_start"]):
+                self.assertLess(abs(x[0] - i * j["pitch"]), 0.0005 + 1e-12)
+                self.assertLess(abs(x[1]), 0.0005 + 1e-12)
+                self.assertAlmostEqual(x[2], 0.0216, delta=1e-4)
+            for q in b["q_end"]:
+                self.assertAlmostEqual(sum(c * c for c in q), 1.0, places=9)
+            self.assertLess(b["x_end"][0][2], 0.015)  # domino 1 has fallen
 
     def test_v_inf_null_below_17(self):
         with tempfile.TemporaryDirectory() as d:
