@@ -127,6 +127,11 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME test_domino_run_cli
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/test_domino_run.py
             $<TARGET_FILE:domino_run> ${CMAKE_CURRENT_SOURCE_DIR}/config/paper.yaml)
+  # the physics held to the paper reproduction (REPRODUCTION.md): reduced runs, trends and speeds
+  add_test(NAME test_paper_trends
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/paper/test_paper_trends.py
+            $<TARGET_FILE:domino_run> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(test_paper_trends PROPERTIES TIMEOUT 600)
   # paper.yaml, the README table and cfg/Wave.cfg against the typed tables
   add_executable(node_option_list test/ros/node_option_list.cpp src/tools/param_list.cpp)
   target_include_directories(node_option_list PRIVATE src/tools)
