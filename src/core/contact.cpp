@@ -156,6 +156,28 @@ double overlapAlong(const Superquadric& A, const Pose& pa, const Superquadric& B
   return u.dot(a - b);
 }
 
+double surfaceAlongRay(const Superquadric& s, const Pose& p, const Vec3& x, const Vec3& d) {
+  // g(t) = f(y0 + t e) in body coordinates: convex in t, g(0) < 0 when x is inside; the root
+  // is bracketed by [0, 2 |half|] (outside the bounding sphere). Newton from the far end
+  // (convexity: it approaches the root monotonically from above), bisection as a guard.
+  const Vec3 y0 = p.R.transpose() * (x - p.pos);
+  const Vec3 e = p.R.transpose() * d;
+  double lo = 0.0, hi = 2.0 * s.half().norm() + y0.norm();
+  if (s.f(y0) >= 0.0) return 0.0;  // x outside this body: no overlap along the ray
+  double t = hi;
+  for (int k = 0; k < 100; ++k) {
+    const ShapeEval ev = s.eval(y0 + t * e);
+    if (ev.f > 0.0) hi = t; else lo = t;
+    if (std::abs(ev.f) < 1e-15 || hi - lo < 1e-15 * (1.0 + hi)) break;
+    const double g = ev.grad.dot(e);
+    double tn = g > 0.0 ? t - ev.f / g : 0.5 * (lo + hi);
+    if (!(tn > lo && tn < hi)) tn = 0.5 * (lo + hi);
+    if (std::abs(tn - t) < 1e-16 * (1.0 + std::abs(t))) { t = tn; break; }
+    t = tn;
+  }
+  return t;
+}
+
 ContactGeom floorContact(const Superquadric& s, const Pose& p) {
   // lowest point: the support point in direction -z
   const Vec3 d = -p.R.row(2).transpose();
@@ -227,6 +249,11 @@ ContactGeom pairContact(const Superquadric& A, const Pose& pa, const Superquadri
   Vec3 sa, sb;
   c.depth = overlapAlong(A, pa, B, pb, c.normal, &sa, &sb);
   const Vec3 x = o + L * z;
+  if (opt.line_overlap && ok && x.allFinite()) {
+    // LIGGGHTS' measure: along the line through the midway point x in direction u, from
+    // where it leaves B (towards A) to where it leaves A (towards B)
+    c.depth = surfaceAlongRay(A, pa, x, c.normal) + surfaceAlongRay(B, pb, x, -c.normal);
+  }
   if (ok && x.allFinite()) {
     // contact point. A force applied on the line through s_A(u) and s_B(-u) is the gradient
     // of k delta^2 / 2 (conservative), and an edge's support point is well defined across

@@ -18,6 +18,7 @@ PairLaw makePairLaw(const ContactSpec& c, double m_i, double m_j, double mu) {
   law.mu = mu;
   law.spring = c.friction_model == FrictionModel::kSpring;
   law.no_attraction = c.no_attraction;
+  law.liggghts_cap = c.tangential_cap == TangentialCap::kLiggghts;
   return law;
 }
 
@@ -34,7 +35,30 @@ ContactForce contactForce(const PairLaw& law, const Vec3& n, double depth, const
   // tangential: Eq. (2), capped by mu k_n delta_n
   const double cap = law.mu * law.kn * depth;
   Vec3 ft;
-  if (law.spring) {
+  if (law.liggghts_cap) {
+    // LIGGGHTS (tangential history): the spring alone against mu |F_n|; sliding: the spring
+    // is shortened to carry the limit and no damping is added; sticking: spring plus damping
+    const double lim = law.mu * std::abs(fn);
+    if (law.spring) {
+      const double len = delta_t.norm();
+      delta_t -= delta_t.dot(n) * n;
+      const double len_p = delta_t.norm();
+      if (len_p > 0.0) delta_t *= len / len_p;
+      delta_t += vt * dt;
+      const Vec3 fs = -law.kt * delta_t;
+      const double mag = fs.norm();
+      if (mag > lim) {
+        delta_t *= lim / mag;
+        ft = -law.kt * delta_t;
+      } else {
+        ft = fs - law.ct * vt;
+      }
+    } else {
+      ft = -law.ct * vt;
+      const double mag = ft.norm();
+      if (mag > lim) ft *= lim / mag;
+    }
+  } else if (law.spring) {
     // keep the spring in the current tangent plane, with its length
     const double len = delta_t.norm();
     delta_t -= delta_t.dot(n) * n;

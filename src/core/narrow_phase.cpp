@@ -38,7 +38,9 @@ void solvePair(const Model& m, int a, int b, const SimState& st, const BodyWork&
   SolveInfo info;
   if (moved)
     for (int k = 0; k < c.hist.count; ++k) c.hist.x[k] -= shift;
-  c.state.geom = pairContact(A, pa, B, pb, c.hist, &info);
+  PairSolverOptions opt;
+  opt.line_overlap = m.cfg.contact.overlap_model == OverlapModel::kLine;
+  c.state.geom = pairContact(A, pa, B, pb, c.hist, &info, opt);
   if (moved) {
     for (int k = 0; k < c.hist.count; ++k) c.hist.x[k] += shift;
     c.state.geom.point += shift;

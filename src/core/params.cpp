@@ -8,6 +8,8 @@ namespace domino_sim {
 namespace core {
 
 const char* toString(FrictionModel v) { return v == FrictionModel::kSpring ? "spring" : "dynamic"; }
+const char* toString(TangentialCap v) { return v == TangentialCap::kPaper ? "paper" : "liggghts"; }
+const char* toString(OverlapModel v) { return v == OverlapModel::kSupport ? "support" : "line"; }
 const char* toString(MassModel v) { return v == MassModel::kCuboid ? "cuboid" : "superquadric"; }
 const char* toString(IntegratorType v) {
   switch (v) {
@@ -122,6 +124,18 @@ ParamTable<SimConfig> buildTable() {
       FrictionModel::kSpring,
       "tangential force: Eq. (2) spring with history, or the simple dynamic model (no k_t term)",
       [](auto& c) -> auto& { return c.contact.friction_model; });
+  t.enumeration<OverlapModel>(
+      "overlap_model", {{"support", OverlapModel::kSupport}, {"line", OverlapModel::kLine}},
+      OverlapModel::kSupport,
+      "pair overlap along the midway normal: support points (exact depth), or the distance between "
+      "the surfaces along the line through the midway point (LIGGGHTS; reads low on flat faces)",
+      [](auto& c) -> auto& { return c.contact.overlap_model; });
+  t.enumeration<TangentialCap>(
+      "tangential_cap", {{"paper", TangentialCap::kPaper}, {"liggghts", TangentialCap::kLiggghts}},
+      TangentialCap::kPaper,
+      "Coulomb cap of the tangential spring: Eq. (2), spring plus damping within mu k_n delta_n; or "
+      "LIGGGHTS' history model, the spring within mu |F_n| and damping only while sticking",
+      [](auto& c) -> auto& { return c.contact.tangential_cap; });
   t.boolean("no_attraction", true, "clip the normal force at zero as in Eq. (1) (false only for checks)",
             [](auto& c) -> auto& { return c.contact.no_attraction; });
   // numerics

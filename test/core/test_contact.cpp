@@ -259,3 +259,46 @@ TEST(Contact, BoxTestNeverRejectsTouchingShapes) {
   const Pose b{Vec3(0.0077 * 2.8, 0.0, 0.0), Mat3::Identity()};
   EXPECT_FALSE(boxesOverlap(kHalf, a, kHalf, b, 2e-4));
 }
+
+// overlap_model=line (LIGGGHTS): the distance between the two surfaces along the line through
+// the midway point. Exact for spheres; for an edge on a face it is a lower bound of the true
+// depth (the line misses the deepest points) and reads low by a few per cent at [7 7 7], the
+// team's measured 9-13% at most; the normal and point are those of the support overlap.
+TEST(Contact, LineOverlapExactForSpheresLowForEdgeOnFace) {
+  const double r1 = 0.01, r2 = 0.006;
+  const Superquadric A(Vec3::Constant(r1), Vec3::Constant(2.0));
+  const Superquadric B(Vec3::Constant(r2), Vec3::Constant(2.0));
+  PairSolverOptions line;
+  line.line_overlap = true;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int k = 0; k < 20; ++k) {
+    const Vec3 dir = Vec3(n(rng), n(rng), n(rng)).normalized();
+    const double dist = (r1 + r2) * (0.9 + 0.09 * (k % 10) / 10.0);
+    const Pose pa{Vec3(0.001, 0.002, 0.003), randomRotation(rng)};
+    const Pose pb{pa.pos + dist * dir, randomRotation(rng)};
+    MidwayHistory h;
+    const ContactGeom c = pairContact(A, pa, B, pb, h, nullptr, line);
+    EXPECT_NEAR(c.depth, r1 + r2 - dist, 1e-14);
+  }
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double e : {4.0, 7.0, 10.0}) {
+    const Superquadric s(kHalf, Vec3::Constant(e));
+    double worst = 0.0;
+    for (int k = 0; k < 12; ++k) {
+      Pose pa, pb;
+      edgeOnFace(s, 0.2 + 0.4 * u(rng), 0.0, 0.0, 0.0, 5e-5 + 3e-4 * u(rng), &pa, &pb);
+      MidwayHistory h1, h2;
+      SolveInfo i1, i2;
+      const ContactGeom sup = pairContact(s, pa, s, pb, h1, &i1);
+      const ContactGeom lin = pairContact(s, pa, s, pb, h2, &i2, line);
+      ASSERT_TRUE(i1.converged && i2.converged);
+      EXPECT_LE(lin.depth, sup.depth * (1.0 + 1e-9)) << "e " << e;
+      EXPECT_GT(lin.depth, 0.8 * sup.depth) << "e " << e;
+      EXPECT_LT((lin.normal - sup.normal).norm(), 1e-15);
+      EXPECT_LT((lin.point - sup.point).norm(), 1e-15);
+      worst = std::max(worst, 1.0 - lin.depth / sup.depth);
+    }
+    EXPECT_GT(worst, 1e-3) << "e " << e << ": the line overlap should read measurably low";
+  }
+}

@@ -250,3 +250,32 @@ TEST(ForceLaw, DynamicFrictionHasNoSpring) {
   f = contactForce(law, Vec3::UnitZ(), 1e-5, Vec3::Zero(), 5e-5, spring);
   EXPECT_EQ(f.ft, 0.0);
 }
+
+// tangential_cap=liggghts: the spring alone is held to mu |F_n| (F_n with its damping); when
+// sliding the force is exactly that limit with no damping, when sticking spring plus damping.
+TEST(ForceLaw, LiggghtsTangentialCap) {
+  ContactSpec c;
+  c.tangential_cap = TangentialCap::kLiggghts;
+  const PairLaw law = makePairLaw(c, 0.004, 0.004, 0.11);
+  ContactSpec cp;
+  const PairLaw paper = makePairLaw(cp, 0.004, 0.004, 0.11);
+  const Vec3 n = Vec3::UnitX();
+  const double depth = 2e-4, h = 5e-5;
+  // approaching at 0.3 m/s (damping adds to F_n) while sliding fast along y
+  const Vec3 v(-0.3, 0.5, 0.0);
+  Vec3 s1 = Vec3(0, 1e-4, 0), s2 = s1;
+  const ContactForce fl = contactForce(law, n, depth, v, h, s1);
+  const ContactForce fp = contactForce(paper, n, depth, v, h, s2);
+  EXPECT_DOUBLE_EQ(fl.fn, fp.fn);
+  EXPECT_GT(fl.fn, law.kn * depth);                        // damping adds while approaching
+  EXPECT_NEAR(fl.ft, 0.11 * fl.fn, 1e-15);                 // LIGGGHTS: mu |F_n|
+  EXPECT_NEAR(fp.ft, 0.11 * paper.kn * depth, 1e-15);      // the paper: mu k_n delta_n
+  EXPECT_NEAR((law.kt * s1).norm(), 0.11 * fl.fn, 1e-15);  // spring carries the limit
+  // sticking: a small spring and a slow slip give spring plus damping in both
+  Vec3 a = Vec3(0, 1e-7, 0), b = a;
+  const Vec3 slow(0.0, 1e-4, 0.0);
+  const ContactForce sl = contactForce(law, n, depth, slow, h, a);
+  const ContactForce sp = contactForce(paper, n, depth, slow, h, b);
+  EXPECT_NEAR(sl.ft, sp.ft, 1e-15);
+  EXPECT_NEAR(sl.ft, (law.kt * (1e-7 + 1e-4 * h) + law.ct * 1e-4), 1e-15);
+}

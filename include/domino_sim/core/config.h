@@ -17,6 +17,20 @@ enum class FrictionModel {
   kDynamic,  ///< the paper's "simple dynamic friction": k_t*delta_t term off ("dynamic")
 };
 
+/// How the overlap of two superquadrics is measured along the midway normal u (doc/contact.md).
+enum class OverlapModel {
+  kSupport,  ///< u . (s_A(u) - s_B(-u)) from the closed-form support points ("support")
+  kLine,     ///< the distance between the two surfaces along the line through the midway
+             ///< point in direction u, as LIGGGHTS does ("line"); reads low on flat faces
+};
+
+/// Coulomb cap of the tangential spring (Eq. 2).
+enum class TangentialCap {
+  kPaper,     ///< |k_t delta_t + damping| <= mu k_n delta_n, the paper's Eq. (2) ("paper")
+  kLiggghts,  ///< LIGGGHTS' tangential history: the spring alone is held to mu |F_n| (F_n with
+              ///< its damping, clipped at 0); damping only while sticking, none when sliding
+};
+
 enum class MassModel {
   kSuperquadric,  ///< mass and inertia of the superquadric body itself
   kCuboid,        ///< mass and inertia of the cuboid with the same half lengths (paper's blockiness study)
@@ -57,6 +71,8 @@ struct ContactSpec {
   double mu_dd{};  ///< domino-domino Coulomb friction coefficient (-)
   double mu_df{};  ///< domino-floor Coulomb friction coefficient (-)
   FrictionModel friction_model{};
+  OverlapModel overlap_model{};  ///< pair overlap measure (the floor's is exact either way)
+  TangentialCap tangential_cap{};
   /// Eq. (1) clips the normal force at zero (no attraction). false drops the max(0, .),
   /// for checks against the linear damped oscillator only.
   bool no_attraction{};
@@ -135,6 +151,8 @@ struct SimConfig {
 /// Name of an enum value as used in YAML / key=value ("spring", "ab3", ...).
 const char* toString(FrictionModel v);
 const char* toString(MassModel v);
+const char* toString(OverlapModel v);
+const char* toString(TangentialCap v);
 const char* toString(IntegratorType v);
 
 /// Restitution of the linear spring-dashpot without the zero clip,

@@ -73,10 +73,17 @@ struct PairSolverOptions {
   double residual_tol = 1e-9;
   /// exponents are raised from 2 in this many stages on a cold start
   int continuation_stages = 6;
+  /// overlap along the line through the midway point (LIGGGHTS) instead of the support
+  /// points; the contact point and normal are the same either way
+  bool line_overlap = false;
 };
 
 /// Contact between two superquadrics A and B. hist carries the warm start between calls
 /// and is updated. Returns the geometry (normal from A to B).
+/// Distance t >= 0 from x along the unit direction d (world) to the surface of s at pose p,
+/// for x inside s (0 when x is outside).
+double surfaceAlongRay(const Superquadric& s, const Pose& p, const Vec3& x, const Vec3& d);
+
 ContactGeom pairContact(const Superquadric& A, const Pose& pa, const Superquadric& B,
                         const Pose& pb, MidwayHistory& hist, SolveInfo* info = nullptr,
                         const PairSolverOptions& opt = PairSolverOptions());

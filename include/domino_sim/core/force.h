@@ -19,6 +19,7 @@ struct PairLaw {
   double mu;      ///< Coulomb coefficient (-)
   bool spring;    ///< tangential spring on (FrictionModel::kSpring)
   bool no_attraction;
+  bool liggghts_cap = false;  ///< TangentialCap::kLiggghts
 };
 
 /// Law for a pair of bodies of masses m_i, m_j (m_j = infinity for the floor).
