@@ -19,6 +19,7 @@ PairLaw makePairLaw(const ContactSpec& c, double m_i, double m_j, double mu) {
   law.spring = c.friction_model == FrictionModel::kSpring;
   law.no_attraction = c.no_attraction;
   law.liggghts_cap = c.tangential_cap == TangentialCap::kLiggghts;
+  law.total_cap = c.tangential_cap == TangentialCap::kTotal;
   return law;
 }
 
@@ -33,7 +34,7 @@ ContactForce contactForce(const PairLaw& law, const Vec3& n, double depth, const
   if (law.no_attraction && fn < 0.0) fn = 0.0;
 
   // tangential: Eq. (2), capped by mu k_n delta_n
-  const double cap = law.mu * law.kn * depth;
+  const double cap = law.total_cap ? law.mu * std::abs(fn) : law.mu * law.kn * depth;
   Vec3 ft;
   if (law.liggghts_cap) {
     // LIGGGHTS (tangential history): the spring alone against mu |F_n|; sliding: the spring

@@ -8,7 +8,9 @@ namespace domino_sim {
 namespace core {
 
 const char* toString(FrictionModel v) { return v == FrictionModel::kSpring ? "spring" : "dynamic"; }
-const char* toString(TangentialCap v) { return v == TangentialCap::kPaper ? "paper" : "liggghts"; }
+const char* toString(TangentialCap v) {
+  return v == TangentialCap::kPaper ? "paper" : v == TangentialCap::kLiggghts ? "liggghts" : "total";
+}
 const char* toString(OverlapModel v) { return v == OverlapModel::kSupport ? "support" : "line"; }
 const char* toString(MassModel v) { return v == MassModel::kCuboid ? "cuboid" : "superquadric"; }
 const char* toString(IntegratorType v) {
@@ -131,10 +133,12 @@ ParamTable<SimConfig> buildTable() {
       "the surfaces along the line through the midway point (LIGGGHTS; reads low on flat faces)",
       [](auto& c) -> auto& { return c.contact.overlap_model; });
   t.enumeration<TangentialCap>(
-      "tangential_cap", {{"paper", TangentialCap::kPaper}, {"liggghts", TangentialCap::kLiggghts}},
+      "tangential_cap",
+      {{"paper", TangentialCap::kPaper}, {"liggghts", TangentialCap::kLiggghts}, {"total", TangentialCap::kTotal}},
       TangentialCap::kPaper,
-      "Coulomb cap of the tangential spring: Eq. (2), spring plus damping within mu k_n delta_n; or "
-      "LIGGGHTS' history model, the spring within mu |F_n| and damping only while sticking",
+      "Coulomb cap of the tangential spring: Eq. (2), spring plus damping within mu k_n delta_n; "
+      "LIGGGHTS' history model, the spring within mu |F_n| and damping only while sticking; or total, "
+      "Eq. (2) against mu |F_n| (F_n with its damping)",
       [](auto& c) -> auto& { return c.contact.tangential_cap; });
   t.boolean("no_attraction", true, "clip the normal force at zero as in Eq. (1) (false only for checks)",
             [](auto& c) -> auto& { return c.contact.no_attraction; });

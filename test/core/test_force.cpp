@@ -278,4 +278,12 @@ TEST(ForceLaw, LiggghtsTangentialCap) {
   const ContactForce sp = contactForce(paper, n, depth, slow, h, b);
   EXPECT_NEAR(sl.ft, sp.ft, 1e-15);
   EXPECT_NEAR(sl.ft, (law.kt * (1e-7 + 1e-4 * h) + law.ct * 1e-4), 1e-15);
+  // total: Eq. (2)'s structure against mu |F_n|
+  ContactSpec ct;
+  ct.tangential_cap = TangentialCap::kTotal;
+  const PairLaw total = makePairLaw(ct, 0.004, 0.004, 0.11);
+  Vec3 s3 = Vec3(0, 1e-4, 0);
+  const ContactForce ftot = contactForce(total, n, depth, v, h, s3);
+  EXPECT_NEAR(ftot.ft, 0.11 * ftot.fn, 1e-15);
+  EXPECT_NEAR((total.kt * s3).norm(), 0.11 * ftot.fn, 1e-15);
 }

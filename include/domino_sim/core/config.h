@@ -29,6 +29,8 @@ enum class TangentialCap {
   kPaper,     ///< |k_t delta_t + damping| <= mu k_n delta_n, the paper's Eq. (2) ("paper")
   kLiggghts,  ///< LIGGGHTS' tangential history: the spring alone is held to mu |F_n| (F_n with
               ///< its damping, clipped at 0); damping only while sticking, none when sliding
+  kTotal,     ///< as kPaper (spring plus damping capped) but against mu |F_n| with its damping:
+              ///< the half of kLiggghts that changes the limit ("total")
 };
 
 enum class MassModel {

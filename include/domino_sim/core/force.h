@@ -20,6 +20,7 @@ struct PairLaw {
   bool spring;    ///< tangential spring on (FrictionModel::kSpring)
   bool no_attraction;
   bool liggghts_cap = false;  ///< TangentialCap::kLiggghts
+  bool total_cap = false;     ///< TangentialCap::kTotal
 };
 
 /// Law for a pair of bodies of masses m_i, m_j (m_j = infinity for the floor).
