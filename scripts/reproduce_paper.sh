@@ -5,7 +5,7 @@
 #
 # Usage: ./scripts/reproduce_paper.sh [--quick] [--out DIR] [--jobs N] [--sshloginfile FILE]
 #                                     [--no-build] [--no-report] [--only CASE,CASE]
-#   --quick        3 seeds instead of 10 and a coarser heat map (~1/5 of the runs)
+#   --quick        3 seeds instead of 10 and a coarser heat map
 #   --out DIR      output folder (default build/paper, or build/paper-quick with --quick):
 #                  DIR/runs/<case>/*.json (raw per-run JSON), DIR/figures/*.png, DIR/summary.json,
 #                  DIR/joblog (GNU parallel's per-run log with times and exit codes)
@@ -15,7 +15,8 @@
 #                  the output folder at the same path (a shared file system), see REPRODUCTION.md
 #   --no-build     skip scripts/setup.sh (use the binary already in build/)
 #   --no-report    do not rewrite REPRODUCTION.md and doc/paper/ (figures stay in DIR)
-#   --only CASES   only these cases (spacing, friction, restitution, dynamic, blockiness, heatmap)
+#   --only CASES   only these cases (spacing, friction, restitution, dynamic, blockiness, liggghts,
+#                  heatmap)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD

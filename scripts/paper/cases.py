@@ -30,6 +30,18 @@ HEAT_S_QUICK = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5]
 HEAT_B_QUICK = [2, 3, 4, 7, 10, 20]
 
 
+# LIGGGHTS' conventions as switches of ours, one at a time and together; every row without the
+# placement noise (domino_lg.py places the row exactly), so the runs differ in omega0 only
+LIGGGHTS_SWITCHES = [
+    ("no noise", {}),
+    ("+ line overlap", dict(overlap_model="line")),
+    ("+ Verlet", dict(integrator="verlet")),
+    ("+ LIGGGHTS tangential cap", dict(tangential_cap="liggghts")),
+    ("+ cap at mu F_n only", dict(tangential_cap="total")),
+    ("+ all three", dict(overlap_model="line", integrator="verlet", tangential_cap="liggghts")),
+]
+
+
 def fmt(v):
     return ("%g" % v) if isinstance(v, float) else str(v)
 
@@ -60,6 +72,11 @@ def cases(quick):
         add("dynamic", "dynamic s=%g" % s, dict(spacing_ratio=s, friction_model="dynamic"))
     for b in (2, 3, 4, 7, 10):                                            # Figs. 6 and 7
         add("blockiness", "[%g %g %g]" % (b, b, b), dict(squareness=b, mass_model="cuboid"))
+    for name, sw in LIGGGHTS_SWITCHES:                                    # the offset to LIGGGHTS
+        for s in SPACINGS:
+            a = dict(spacing_ratio=s, position_noise=0)
+            a.update(sw)
+            add("liggghts", "%s s=%g" % (name, s), a)
     hs, hb = (HEAT_S_QUICK, HEAT_B_QUICK) if quick else (HEAT_S, HEAT_B)
     for s in hs:                                                          # beyond the paper
         for b in hb:

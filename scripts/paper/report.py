@@ -34,6 +34,13 @@ def theory_speed(m, s):
     return theory.steady_speed(m, s)
 
 
+def mean_sd_of(g):
+    xs = [r["j"]["v_inf"] for r in g if r["j"]["v_inf"] is not None]
+    if not xs:
+        return (math.nan, math.nan, 0)
+    return (st.mean(xs), st.stdev(xs) if len(xs) > 1 else 0.0, len(xs))
+
+
 def write(path, S, spacing, var, block, slips, hm, th, f4, R, figdir):
     n_runs = len(R.group("spacing", "s=1.8"))
     fig = lambda name: "%s/%s" % (figdir or "build/paper/figures", name)
@@ -50,7 +57,7 @@ def write(path, S, spacing, var, block, slips, hm, th, f4, R, figdir):
     w("nothing tuned. The numbers below are from the last full run (%s)." % ("**quick mode: 3 runs per case**" if S["quick"] else "10 runs per case"))
     w("")
     w("    ./scripts/reproduce_paper.sh            # everything: %d runs, figures, this file" % S["runs"])
-    w("    ./scripts/reproduce_paper.sh --quick    # 3 runs per case and a coarser heat map (~1/5 of the runs)")
+    w("    ./scripts/reproduce_paper.sh --quick    # 3 runs per case and a coarser heat map")
     w("")
     w("It builds (`scripts/setup.sh`, which installs GNU parallel and matplotlib), writes every run's JSON")
     w("under `build/paper/runs/<case>/`, the figures under `build/paper/figures/` (copied to `doc/paper/`),")
@@ -189,13 +196,59 @@ def write(path, S, spacing, var, block, slips, hm, th, f4, R, figdir):
         w("| %g | %s | %.3f | %+.1f%% (%.1f sd) |" % (s, pm(v[s]), LIGGGHTS[s], pct(v[s][0], LIGGGHTS[s]),
                                                  (v[s][0] - LIGGGHTS[s]) / v[s][1]))
     w("")
-    off = os.path.join(HERE, "liggghts_offset.md")
-    if os.path.exists(off):
-        w(open(off).read().strip())
-    else:
-        w("The offset is not yet explained by controlled switches (issue 8).")
+    w("**The offset, switch by switch.** LIGGGHTS' input (`domino_lg.py`) places the row exactly, so every")
+    w("row below has `position_noise=0` (its %d runs differ in omega0 only), superquadric mass as LIGGGHTS' `mass=sq`," % n_runs)
+    w("and then one LIGGGHTS convention at a time as a switch of ours: `overlap_model=line` (overlap along the")
+    w("line through the midway point), `integrator=verlet`, `tangential_cap=liggghts` (the tangential spring")
+    w("alone is held to μ|F_n|, F_n with its damping, and the tangential damping acts only while sticking,")
+    w("as LIGGGHTS' tangential history model does) and `tangential_cap=total` (our Eq. (2) force, spring plus")
+    w("damping, against μ|F_n| instead of μ k_n δ_n: the part of LIGGGHTS' cap that moves the limit).")
+    w("Steady speed (m/s, mean ± sd), its offset from LIGGGHTS, and the share of the no-noise gap it closes:")
     w("")
-
+    w("| switches | λ/T = 1.0 | λ/T = 1.8 | λ/T = 2.6 |")
+    w("|---|---|---|---|")
+    sw = R.labels("liggghts")
+    names = []
+    for lab in sw:
+        nm = lab.rsplit(" s=", 1)[0]
+        if nm not in names:
+            names.append(nm)
+    base = {s: mean_sd_of(R.group("liggghts", "no noise s=%g" % s)) for s in SP}
+    w("| ours, with the placement noise (the paper runs) | %s |" % " | ".join(
+        "%s (%+.2f%%)" % (pm(v[s]), pct(v[s][0], LIGGGHTS[s])) for s in SP))
+    lig = {}
+    for nm in names:
+        cells = []
+        for s in SP:
+            m = mean_sd_of(R.group("liggghts", "%s s=%g" % (nm, s)))
+            lig[(nm, s)] = m
+            gap0 = base[s][0] - LIGGGHTS[s]
+            closed = (base[s][0] - m[0]) / gap0 if gap0 else math.nan
+            cells.append("%s (%+.2f%%%s)" % (pm(m, 4), pct(m[0], LIGGGHTS[s]),
+                                             "" if nm == "no noise" else ", closes %.0f%%" % (100 * closed)))
+        w("| %s | %s |" % (nm, " | ".join(cells)))
+    w("| LIGGGHTS 3.8 (one run, omega0 = 10 rad/s) | %s |" % " | ".join("%.3f" % LIGGGHTS[s] for s in SP))
+    w("")
+    full = {s: lig.get(("+ LIGGGHTS tangential cap", s), (math.nan, math.nan, 0)) for s in SP}
+    w("Reading it: dropping the placement noise lowers our speed by 0.3-0.6%; the line overlap and velocity")
+    w("Verlet change it by less than 0.05% (the leading contact is an edge on a face, where the line through")
+    w("the midway point and the support points measure nearly the same depth; both integrators are converged")
+    w("to well within that at dt = 5e-5 s). **LIGGGHTS' tangential cap alone closes the rest**: what remains")
+    w("is %s%% of LIGGGHTS' figures, within one run's spread (single runs scatter by ~0.4%%" % " / ".join(
+        "%+.2f" % pct(full[s][0], LIGGGHTS[s]) for s in SP))
+    w("with noise, doc/accuracy.md), and the LIGGGHTS figures are single runs quoted to three digits. So the")
+    tot = {s: lig.get(("+ cap at mu F_n only", s), (math.nan, math.nan, 0)) for s in SP}
+    w("1.3-2.2% offset is a friction convention: LIGGGHTS caps the tangential spring alone at μ|F_n| and adds")
+    w("no tangential damping while sliding, where the paper's Eq. (2), as we implement it, caps spring plus")
+    w("damping at μ k_n δ_n. Moving only the limit to μ|F_n| (`total`) leaves %s%% (it does not close the gap;" % " / ".join(
+        "%+.2f" % pct(tot[s][0], LIGGGHTS[s]) for s in SP))
+    w("at 1.8 and 2.6 it widens it), so the part that matters is where the damping goes. In LIGGGHTS' model")
+    w("the tangential dashpot is outside the Coulomb cap: a contact sticks as long as its spring alone is")
+    w("within μ|F_n| and then carries spring plus damping, more than the limit. Our likely reading (not")
+    w("measured contact by contact): the sliding contacts of the leaning train stick more and carry more")
+    w("friction, and the wave is slower. Eq. (2) as printed puts the dashpot inside the min(), as ours does.")
+    w("Our default stays the paper's Eq. (2); `tangential_cap=liggghts` reproduces LIGGGHTS side by side.")
+    w("")
     w("## The theories the paper cites")
     w("")
     w("Our own implementations (`scripts/paper/theory.py`) of the three model types: rigid cuboids with sharp")
