@@ -112,6 +112,7 @@ RunResult runRow(const core::SimConfig& cfg) {
   const std::size_t n = world.bodyCount();
   auto tilt_deg = [&world](int i) { return world.tilt(i) * 180.0 / M_PI; };
 
+  r.x_start = world.state().x;
   const auto w0 = std::chrono::steady_clock::now();
   const double c0 = cpuSeconds();
   if (sample_every) {
@@ -150,6 +151,8 @@ RunResult runRow(const core::SimConfig& cfg) {
   r.steps = world.state().steps;
   r.sim_time = world.state().time;
   r.metrics = world.metrics();
+  r.x_end = world.state().x;
+  r.q_end = world.state().q;
   r.stats = world.stats();
   r.speeds = core::waveSpeeds(r.metrics.contact_times, r.pitch);
   r.v_inf = core::intrinsicSpeed(r.speeds);
@@ -178,6 +181,17 @@ nlohmann::json toJson(const RunResult& r) {
   j["contact_times"] = array(r.metrics.contact_times);
   j["speeds"] = array(r.speeds);
   j["v_inf"] = numberOrNull(r.v_inf);
+  // the paper's literal figure: the time for "a distance of 2 lambda" (lambda the face-to-face
+  // gap), i.e. speeds[] times lambda / (lambda + T) = s / (s + 1); speeds[] is the front's
+  // propagation speed, one pitch (lambda + T) per domino
+  {
+    const double s = r.cfg.scene.spacing_ratio;
+    const double f = s / (s + 1.0);
+    std::vector<double> lit(r.speeds.size());
+    for (std::size_t i = 0; i < lit.size(); ++i) lit[i] = r.speeds[i] * f;
+    j["speeds_2lambda"] = array(lit);
+    j["v_inf_2lambda"] = numberOrNull(r.v_inf * f);
+  }
   j["contact_heights"] = array(r.metrics.contact_heights);
   j["contact_speeds"] = array(r.metrics.contact_speeds);
   j["front"] = r.metrics.front;
@@ -186,6 +200,15 @@ nlohmann::json toJson(const RunResult& r) {
                    {"reason", core::toString(r.end_at_stop)},
                    {"time", numberOrNull(r.end_time)}};
   j["warnings"] = r.warnings;
+  {
+    // per domino: centre of mass at the start and at the end (m), orientation at the end
+    nlohmann::json xs = nlohmann::json::array(), xe = nlohmann::json::array(),
+                   qe = nlohmann::json::array();
+    for (const core::Vec3& x : r.x_start) xs.push_back({x.x(), x.y(), x.z()});
+    for (const core::Vec3& x : r.x_end) xe.push_back({x.x(), x.y(), x.z()});
+    for (const core::Quat& q : r.q_end) qe.push_back({q.w(), q.x(), q.y(), q.z()});
+    j["bodies"] = {{"x_start", xs}, {"x_end", xe}, {"q_end", qe}};
+  }
   j["pitch"] = r.pitch;
   j["steps"] = r.steps;
   j["sim_time"] = r.sim_time;
