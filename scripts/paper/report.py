@@ -57,7 +57,7 @@ def write(path, S, spacing, var, block, slips, hm, th, f4, R, figdir):
     w("nothing tuned. The numbers below are from the last full run (%s)." % ("**quick mode: 3 runs per case**" if S["quick"] else "10 runs per case"))
     w("")
     w("    ./scripts/reproduce_paper.sh            # everything: %d runs, figures, this file" % S["runs"])
-    w("    ./scripts/reproduce_paper.sh --quick    # 3 runs per case and a coarser heat map (~3 min here)")
+    w("    ./scripts/reproduce_paper.sh --quick    # 3 runs per case, coarser heat map: 165 runs, 208 s here")
     w("")
     w("It builds (`scripts/setup.sh`, which installs GNU parallel and matplotlib), writes every run's JSON")
     w("under `build/paper/runs/<case>/`, the figures under `build/paper/figures/` (copied to `doc/paper/`),")
