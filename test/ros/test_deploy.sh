@@ -108,8 +108,12 @@ ws=$tmp/ws
 mkdir -p "$ws/src/domino_sim"
 # a copy of the checkout's files (as a clone would have them; no build/), so that edits in the
 # checkout while this runs do not reach the build
-(cd "$repo" && git ls-files -z --cached --others --exclude-standard | xargs -0 tar -cf - 2>/dev/null) \
-  | tar -xf - -C "$ws/src/domino_sim" || fail "copying the checkout"
+if git -C "$repo" rev-parse --git-dir >/dev/null 2>&1; then
+  (cd "$repo" && git ls-files -z --cached --others --exclude-standard | xargs -0 tar -cf - 2>/dev/null) \
+    | tar -xf - -C "$ws/src/domino_sim" || fail "copying the checkout"
+else  # not a git checkout (an unpacked tarball): everything but build/
+  tar -C "$repo" --exclude=./build -cf - . | tar -xf - -C "$ws/src/domino_sim" || fail "copying the tree"
+fi
 [ -f "$ws/src/domino_sim/package.xml" ] || fail "copying the checkout: no package.xml"
 t0=$(date +%s)
 clean /dev/null "cd $ws && catkin_make -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=TRUE -DPYTHON_EXECUTABLE=/usr/bin/python3 -j2" \
