@@ -4,6 +4,7 @@ wave to finish and print its result.
 
     python3 scripts/restart_and_wait.py --spacing 2.6 --squareness 4
     python3 scripts/restart_and_wait.py --squareness 3 7 10 --count 40 --seed 2
+    python3 scripts/restart_and_wait.py --param mu_dd=0 --param kn=1e5   # any core key, 0 too
 
 Exit status: 0 finished, 2 restart refused (the message names the field), 3 timeout or error
 (no ROS master, no node within --connect-timeout, the wave not finished within --timeout, or
@@ -49,6 +50,8 @@ def main():
     p.add_argument("--squareness", type=float, nargs="+", default=[], help="one value or m n p")
     p.add_argument("--count", type=int, default=0, help="number of dominoes (0 keeps)")
     p.add_argument("--seed", type=int, default=0, help="placement seed (0 keeps)")
+    p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
+                   help="any key of config/paper.yaml, 0 included (repeatable; after the fields above)")
     p.add_argument("--timeout", type=float, default=120.0, help="wall seconds to wait for the wave")
     p.add_argument("--connect-timeout", type=float, default=10.0,
                    help="wall seconds to wait for the master and the node (default 10)")
@@ -71,7 +74,7 @@ def main():
         before = rospy.wait_for_message(args.node + "/wave_state", WaveState, timeout=args.connect_timeout)
         res = rospy.ServiceProxy(args.node + "/restart", Restart)(
             spacing_ratio=args.spacing, squareness=args.squareness, count=args.count, seed=args.seed,
-            mu_dd=0.0, mu_df=0.0, restitution=0.0, omega0=0.0)
+            mu_dd=0.0, mu_df=0.0, restitution=0.0, omega0=0.0, params=args.param)
     except (rospy.ROSException, rospy.ServiceException) as e:
         print("restart_and_wait: no domino_sim node at %s (service %s/restart, topic %s/wave_state) "
               "within --connect-timeout %g s: %s (is the node running? --node NAME)"
@@ -89,8 +92,8 @@ def main():
             if msg.status == "error":
                 print("error: " + msg.message, file=sys.stderr)
                 return 3
-            print("episode %d finished at sim_time %.3f s: wave reached domino %d of %d"
-                  % (msg.episode, msg.sim_time, msg.front, msg.count))
+            print("episode %d finished at sim_time %.3f s (%s): wave reached domino %d of %d"
+                  % (msg.episode, msg.sim_time, msg.end_reason, msg.front, msg.count))
             if msg.v_inf > 0:
                 print("v_inf = %.4f m/s (spacing_ratio %.3g, squareness %s)"
                       % (msg.v_inf, msg.spacing_ratio, list(msg.squareness)))

@@ -20,6 +20,21 @@ timeout 60 python3 "$repo/scripts/restart_and_wait.py" --spacing 2.6 --squarenes
 cat "$tmp/restart.txt"
 grep -q "finished" "$tmp/restart.txt" || fail "no finished line"
 grep -q "v_inf = " "$tmp/restart.txt" || fail "no v_inf"
+# finished means the wave has ended (here at ~5 s of simulated time, when the leaning dominoes
+# have slid down), not that every body sleeps (a flat domino creeps for ~30 s)
+/usr/bin/python3 - "$tmp/restart.txt" <<'PY' || fail "finished too late or without its reason"
+import re, sys
+m = re.search(r"finished at sim_time ([0-9.]+) s \((last_domino|stopped)\)", open(sys.argv[1]).read())
+assert m, "no 'finished at sim_time T s (reason)' line"
+assert float(m.group(1)) < 10.0, "finished at %s s" % m.group(1)
+PY
+# any core key through --param (the service's params field), 0 included
+timeout 60 python3 "$repo/scripts/restart_and_wait.py" --spacing 1.8 --squareness 7 --param mu_dd=0 \
+  --param kn=2e4 >"$tmp/param.txt" 2>&1 || { cat "$tmp/param.txt"; fail "restart_and_wait.py --param"; }
+grep -q "mu_dd=0, kn=20000" "$tmp/param.txt" || { cat "$tmp/param.txt"; fail "--param not applied"; }
+code=0; timeout 30 python3 "$repo/scripts/restart_and_wait.py" --param kn=-1 >"$tmp/bad.txt" 2>&1 || code=$?
+[ "$code" -eq 2 ] || { cat "$tmp/bad.txt"; fail "--param kn=-1: exit $code, documented 2"; }
+grep -q "kn: -1 is out of range" "$tmp/bad.txt" || { cat "$tmp/bad.txt"; fail "no kn range message"; }
 wait $live || { cat "$tmp/live.txt"; fail "live_wave_speed.py"; }
 grep -q "V_15 = " "$tmp/live.txt" || { cat "$tmp/live.txt"; fail "no live speeds"; }
 tail -3 "$tmp/live.txt"
