@@ -238,6 +238,29 @@ bool EpisodeRunner::push(double omega) {
   return true;
 }
 
+std::string EpisodeRunner::pushDomino(std::size_t i, double omega, const Vec3* dir) {
+  if (world_->status() == WorldStatus::kError)
+    return "the scene is in error (" + world_->errorMessage() + "); restart it first";
+  if (i >= world_->bodyCount())
+    return "domino: " + std::to_string(i + 1) + " is out of range; allowed [1, " +
+           std::to_string(world_->bodyCount()) + "]";
+  if (!(omega > 0.0)) omega = cfg_.scene.omega0 > 0.0 ? cfg_.scene.omega0 : SimConfig().scene.omega0;
+  World& w = *world_;
+  const ShapeDef& def = w.model().shapes[w.model().shape[i]];
+  const Vec3 x = w.state().x[i];
+  const Quat q = w.state().q[i];
+  const Vec3 d = dir ? *dir : Vec3(q.toRotationMatrix().col(0));
+  if (!(std::hypot(d.x(), d.y()) > 1e-12)) return "direction: not horizontal; give a heading";
+  const auto vw = edgeRotationVelocityToward(def, x, q, omega, d);
+  w.setBodyState(i, x, q, vw.first, vw.second);
+  pushed_ = true;
+  push_time_ = w.time();
+  end_ = WaveEnd::kRunning;
+  end_time_ = std::numeric_limits<double>::quiet_NaN();
+  reanchor();
+  return "";
+}
+
 void EpisodeRunner::setRealTimeFactor(double rtf) {
   if (rtf == opt_.real_time_factor) return;
   opt_.real_time_factor = rtf;

@@ -22,6 +22,29 @@ std::pair<Vec3, Vec3> edgeRotationVelocity(const ShapeDef& s, const Vec3& x,
   return {w.cross(x - pivot), w};
 }
 
+std::pair<Vec3, Vec3> edgeRotationVelocityToward(const ShapeDef& s, const Vec3& x,
+                                                 const Eigen::Quaterniond& q, double omega,
+                                                 const Vec3& dir) {
+  const Vec3 h = s.shape.half();
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  const Vec3 d(dir.x(), dir.y(), 0.0);
+  const double dx = d.dot(R.col(0)), dy = d.dot(R.col(1));
+  Vec3 local, face;
+  if (std::fabs(dx) >= std::fabs(dy)) {
+    local = Vec3(dx >= 0.0 ? h.x() : -h.x(), 0.0, -h.z());
+    face = (dx >= 0.0 ? 1.0 : -1.0) * R.col(0);
+  } else {
+    local = Vec3(0.0, dy >= 0.0 ? h.y() : -h.y(), -h.z());
+    face = (dy >= 0.0 ? 1.0 : -1.0) * R.col(1);
+  }
+  const Vec3 pivot = x + R * local;
+  // rotation axis: horizontal, perpendicular to the face normal, so that the top moves along it
+  Vec3 axis = Vec3::UnitZ().cross(face);
+  if (axis.norm() < 1e-12) axis = R.col(1);
+  const Vec3 w = omega * axis.normalized();
+  return {w.cross(x - pivot), w};
+}
+
 Scene dominoRow(const SimConfig& cfg) {
   const std::string err = validateConfig(cfg);
   if (!err.empty()) throw std::invalid_argument(err);

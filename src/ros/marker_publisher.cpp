@@ -74,6 +74,14 @@ MarkerPublisher::MarkerPublisher(ros::NodeHandle& pnh, BagRecorder* bag)
   pub_ = pnh.advertise<visualization_msgs::MarkerArray>("markers", 10, connect);
 }
 
+int MarkerPublisher::shapeOf(std::size_t body) const {
+  return world_ ? world_->model().shape[body] : 0;
+}
+
+const std::vector<geometry_msgs::Point>& MarkerPublisher::meshOf(std::size_t body) const {
+  return meshes_[shapeOf(body)];
+}
+
 visualization_msgs::Marker MarkerPublisher::dominoMarker(std::size_t i) const {
   visualization_msgs::Marker m;
   m.header.frame_id = dominoFrame(prefix_, i);
@@ -86,19 +94,20 @@ visualization_msgs::Marker MarkerPublisher::dominoMarker(std::size_t i) const {
   m.pose.orientation.w = 1.0;
   m.frame_locked = true;
   m.color = lookColor(look_[i]);
+  const int k = shapeOf(i);
   if (mode_ == "mesh") {
     m.type = visualization_msgs::Marker::TRIANGLE_LIST;
     m.scale.x = m.scale.y = m.scale.z = 1.0;
-    m.points = mesh_;
+    m.points = meshes_[k];
   } else if (mode_ == "shared") {
     m.type = visualization_msgs::Marker::MESH_RESOURCE;
-    m.mesh_resource = mesh_file_;
+    m.mesh_resource = mesh_files_[k];
     m.scale.x = m.scale.y = m.scale.z = 1.0;
   } else {
     m.type = visualization_msgs::Marker::CUBE;
-    m.scale.x = size_.x();
-    m.scale.y = size_.y();
-    m.scale.z = size_.z();
+    m.scale.x = sizes_[k].x();
+    m.scale.y = sizes_[k].y();
+    m.scale.z = sizes_[k].z();
   }
   return m;
 }
@@ -107,9 +116,10 @@ visualization_msgs::Marker MarkerPublisher::floorMarker(const ros::Time& stamp) 
   visualization_msgs::Marker m = worldMarker(prefix_, "floor", visualization_msgs::Marker::CUBE, stamp);
   const double margin = 0.1;
   m.pose.position.x = 0.5 * (row_start_ + row_end_);
+  m.pose.position.y = 0.5 * (y_min_ + y_max_);
   m.pose.position.z = -0.0005;
   m.scale.x = row_end_ - row_start_ + 2 * margin;
-  m.scale.y = 2 * margin;
+  m.scale.y = y_max_ - y_min_ + 2 * margin;
   m.scale.z = 0.001;
   m.color = rgba(0.8, 0.8, 0.78);
   return m;
@@ -119,19 +129,23 @@ void MarkerPublisher::setScene(const core::World& w, const NodeOptions& opt, con
   world_ = &w;
   stamp_ = stamp;
   const std::size_t n = w.bodyCount();
-  const core::Superquadric& s = w.shape(0);
-  size_ = 2.0 * s.half();
   moving_speed_ = opt.marker_moving_speed;
   standing_tilt_ = opt.marker_standing_tilt;
   mode_ = opt.marker_mode;
   // auto: self-contained markers only (a bag or a remote viewer cannot read a local file)
   if (mode_ == "auto") mode_ = static_cast<int>(n) <= opt.mesh_max_count ? "mesh" : "box";
-  mesh_.clear();
+  const std::vector<core::ShapeDef>& shapes = w.model().shapes;
+  meshes_.assign(shapes.size(), {});
+  mesh_files_.assign(shapes.size(), "");
+  sizes_.clear();
+  for (const core::ShapeDef& d : shapes) sizes_.push_back(2.0 * d.shape.half());
   if (mode_ == "mesh" || mode_ == "shared") {
-    const core::TriangleMesh tm = core::superquadricMesh(s, opt.mesh_resolution);
-    // the triangle list: drawn per domino in mesh mode, and what a bag holds in shared mode
-    for (int idx : tm.triangles) mesh_.push_back(toPoint(tm.vertices[idx]));
-    if (mode_ == "shared") {
+    for (std::size_t k = 0; k < shapes.size() && mode_ != "box"; ++k) {
+      const core::Superquadric& s = shapes[k].shape;
+      const core::TriangleMesh tm = core::superquadricMesh(s, opt.mesh_resolution);
+      // the triangle list: drawn per domino in mesh mode, and what a bag holds in shared mode
+      for (int idx : tm.triangles) meshes_[k].push_back(toPoint(tm.vertices[idx]));
+      if (mode_ != "shared") continue;
       // one mesh file shared by every domino of this shape
       const char* home = std::getenv("ROS_HOME");
       std::string dir = std::string(home ? home : "/tmp") + "/domino_sim_meshes";
@@ -143,17 +157,20 @@ void MarkerPublisher::setScene(const core::World& w, const NodeOptions& opt, con
       const std::string path = dir + name;
       const std::string err = core::writeStl(tm, path);
       if (err.empty()) {
-        mesh_file_ = "file://" + path;
+        mesh_files_[k] = "file://" + path;
       } else {
         ROS_ERROR_STREAM("markers: " << err << "; drawing boxes instead");
         mode_ = "box";
       }
     }
   }
-  row_start_ = row_end_ = 0.0;
-  if (n > 0) {
-    row_start_ = w.state().x.front().x();
-    row_end_ = w.state().x.back().x();
+  row_start_ = row_end_ = y_min_ = y_max_ = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const core::Vec3& x = w.state().x[i];
+    if (i == 0 || x.x() < row_start_) row_start_ = x.x();
+    if (i == 0 || x.x() > row_end_) row_end_ = x.x();
+    if (i == 0 || x.y() < y_min_) y_min_ = x.y();
+    if (i == 0 || x.y() > y_max_) y_max_ = x.y();
   }
   look_.assign(n, DominoLook::kStanding);
   had_contacts_ = false;
@@ -197,7 +214,7 @@ void MarkerPublisher::send(const visualization_msgs::MarkerArray& a, const ros::
     if (m.type != visualization_msgs::Marker::MESH_RESOURCE) continue;
     m.type = visualization_msgs::Marker::TRIANGLE_LIST;
     m.mesh_resource.clear();
-    m.points = mesh_;
+    m.points = meshOf(static_cast<std::size_t>(m.id - 1));
   }
   bag_->write(bag_topic_, stamp, inline_copy);
 }

@@ -6,6 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <limits>
 #include <sstream>
 
@@ -81,6 +85,8 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   srv_step_ = pnh_.advertiseService("step", &SimNode::onStep, this);
   srv_push_ = pnh_.advertiseService("push", &SimNode::onPush, this);
   srv_record_ = pnh_.advertiseService("record", &SimNode::onRecord, this);
+  srv_push_domino_ = pnh_.advertiseService("push_domino", &SimNode::onPushDomino, this);
+  clicked_sub_ = nh_.subscribe("/clicked_point", 10, &SimNode::onClickedPoint, this);
 
   if (opt_.record) {
     const std::string err = bag_.open(opt_.bag, opt_.record_overwrite);
@@ -265,6 +271,22 @@ std::string SimNode::restartFields(const Restart::Request& req, std::vector<core
   if (req.mu_df != 0.0) kv->emplace_back("mu_df", req.mu_df);
   if (req.restitution != 0.0) kv->emplace_back("restitution", req.restitution);
   if (req.omega0 != 0.0) kv->emplace_back("omega0", req.omega0);
+  if (!req.layout.empty()) {
+    // a file, or the YAML text of a layout (kept in ROS_HOME, so that the episode names a file)
+    std::string path = req.layout;
+    if (!std::ifstream(path).good()) {
+      if (req.layout.find(':') == std::string::npos)
+        return "layout: cannot read '" + req.layout + "' (and it is not the YAML text of a layout)";
+      const char* home = std::getenv("ROS_HOME");
+      const std::string dir = std::string(home ? home : "/tmp") + "/domino_sim_layouts";
+      mkdir(dir.c_str(), 0755);
+      path = dir + "/restart_" + std::to_string(::getpid()) + "_" + std::to_string(runner_->episode() + 1) + ".yaml";
+      std::ofstream f(path);
+      f << req.layout << "\n";
+      if (!f) return "layout: cannot write the layout text to '" + path + "'";
+    }
+    kv->emplace_back("layout", path);
+  }
   return "";
 }
 
@@ -349,6 +371,65 @@ bool SimNode::onPush(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& r
   res.success = true;
   res.message = "pushed domino_1 with " + fmt(omega) + " rad/s";
   return true;
+}
+
+bool SimNode::onPushDomino(PushDomino::Request& req, PushDomino::Response& res) {
+  res.success = false;
+  if (!(req.omega >= 0.0 && req.omega <= 200.0)) {
+    res.message = "omega: " + fmt(req.omega) + " is out of range; allowed [0, 200] rad/s (0: omega0)";
+    return true;
+  }
+  if (req.domino < 1) {
+    res.message = "domino: 0 is out of range; allowed [1, " + std::to_string(runner_->world().bodyCount()) + "]";
+    return true;
+  }
+  const std::size_t i = req.domino - 1;
+  core::Vec3 dir;
+  const core::Vec3* d = nullptr;
+  if (req.direction == "backward") {
+    if (i < runner_->world().bodyCount()) {
+      dir = -runner_->world().state().q[i].toRotationMatrix().col(0);
+      d = &dir;
+    }
+  } else if (!req.direction.empty() && req.direction != "forward") {
+    char* end = nullptr;
+    const double deg = std::strtod(req.direction.c_str(), &end);
+    if (end == req.direction.c_str() || *end != '\0' || !std::isfinite(deg)) {
+      res.message = "direction: '" + req.direction + "' is not allowed; allowed forward, backward or a heading in degrees";
+      return true;
+    }
+    dir = core::Vec3(std::cos(deg * M_PI / 180.0), std::sin(deg * M_PI / 180.0), 0.0);
+    d = &dir;
+  }
+  const std::string err = runner_->pushDomino(i, req.omega, d);
+  if (!err.empty()) {
+    res.message = err;
+    return true;
+  }
+  res.success = true;
+  res.message = "pushed " + dominoFrame(opt_.frame_prefix, i) + " " +
+                (req.direction.empty() ? std::string("forward") : req.direction);
+  return true;
+}
+
+void SimNode::onClickedPoint(const geometry_msgs::PointStamped& p) {
+  // the nearest domino on the floor plane, in this scene's world frame (a click in another
+  // scene's frame, or further than a domino height from every domino, pushes nothing)
+  const std::string frame = p.header.frame_id.empty() ? opt_.frame_prefix + "world" : p.header.frame_id;
+  if (frame != opt_.frame_prefix + "world" && !(opt_.frame_prefix.empty() && frame == "/world")) return;
+  const core::World& w = runner_->world();
+  std::size_t best = w.bodyCount();
+  double best_d = 0.0;
+  for (std::size_t i = 0; i < w.bodyCount(); ++i) {
+    const double d = std::hypot(w.state().x[i].x() - p.point.x, w.state().x[i].y() - p.point.y);
+    if (best == w.bodyCount() || d < best_d) best = i, best_d = d;
+  }
+  if (best == w.bodyCount() || best_d > runner_->config().domino.height * 2.0) return;
+  const std::string err = runner_->pushDomino(best, 0.0, nullptr);
+  if (err.empty())
+    ROS_INFO_STREAM("domino_sim: /clicked_point pushed " << dominoFrame(opt_.frame_prefix, best) << " along its row");
+  else
+    ROS_WARN_STREAM("domino_sim: /clicked_point: " << err);
 }
 
 std::string SimNode::startRecording() {

@@ -7,11 +7,24 @@ namespace ros_bridge {
 
 std::string dominoFrame(std::size_t i) { return "domino_" + std::to_string(i + 1); }
 
+TfPublisher::TfPublisher(BagRecorder* bag) : bag_(bag) {
+  ros::NodeHandle nh;
+  pub_ = nh.advertise<tf2_msgs::TFMessage>(
+      "/tf", 100, [this](const ros::SingleSubscriberPublisher& one) {
+        if (latest_.empty()) return;
+        tf2_msgs::TFMessage msg;
+        for (const auto& t : latest_)
+          if (!t.child_frame_id.empty()) msg.transforms.push_back(t);
+        one.publish(msg);
+      });
+}
+
 void TfPublisher::reset(std::size_t count) {
   last_x_.assign(count, core::Vec3::Zero());
   last_q_.assign(count, core::Quat::Identity());
   sent_.assign(count, 0);
   buf_.clear();
+  latest_.assign(count, geometry_msgs::TransformStamped());
 }
 
 std::size_t TfPublisher::publish(const core::World& w, const ros::Time& stamp, bool refresh_all) {
@@ -35,13 +48,16 @@ std::size_t TfPublisher::publish(const core::World& w, const ros::Time& stamp, b
     t.transform.rotation.y = st.q[i].y();
     t.transform.rotation.z = st.q[i].z();
     buf_.push_back(t);
+    if (i < latest_.size()) latest_[i] = t;
     last_x_[i] = st.x[i];
     last_q_[i] = st.q[i];
     sent_[i] = 1;
   }
   if (buf_.empty()) return 0;
   last_stamp_ = stamp;
-  br_.sendTransform(buf_);
+  tf2_msgs::TFMessage out;
+  out.transforms = buf_;
+  pub_.publish(out);
   if (bag_ && bag_->isOpen()) {
     tf2_msgs::TFMessage msg;
     msg.transforms = buf_;

@@ -16,6 +16,7 @@ services:
   /domino_sim/step: domino_sim/Step
   /domino_sim/push: std_srvs/Trigger
   /domino_sim/record: std_srvs/SetBool
+  /domino_sim/push_domino: domino_sim/PushDomino
   /domino_sim/set_parameters: dynamic_reconfigure/Reconfigure
 parameters:
   /use_sim_time: true
@@ -28,7 +29,8 @@ fields:
                          awake, contacts, contact_events, kinetic_energy, status, message, count,
                          spacing_ratio, squareness, v_inf, pitch, end_reason, end_time, pushed]
   domino_sim/RestartRequest: [spacing_ratio, squareness, count, seed, mu_dd, mu_df, restitution,
-                              omega0, params]
+                              omega0, params, layout]
+  domino_sim/PushDominoRequest: [domino, direction, omega]
   domino_sim/RestartResponse: [success, message]
   domino_sim/ContactEvent: [header, episode, sim_time, body_a, body_b, kind, point, normal, overlap,
                             normal_force, tangential_force, normal_speed, height, duration]

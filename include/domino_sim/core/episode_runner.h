@@ -99,6 +99,10 @@ class EpisodeRunner {
   /// Set domino 1 off with omega (rad/s; <= 0: the config's omega0, or the paper's when that
   /// is 0). Un-finishes the episode. False when the world is in error.
   bool push(double omega = 0.0);
+  /// Push domino i (0-based) about its bottom edge towards the horizontal direction dir (world;
+  /// nullptr: along its own face normal, the way its row runs) with omega (rad/s; <= 0 as in
+  /// push()). "" or why not (no such domino, the world in error). Sets the wave off like push().
+  std::string pushDomino(std::size_t i, double omega, const Vec3* dir);
 
   /// Live options (no restart): pacing re-anchors at a new real-time factor.
   void setRealTimeFactor(double rtf);

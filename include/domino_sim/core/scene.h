@@ -48,6 +48,13 @@ Scene dominoRow(const SimConfig& cfg);
 std::pair<Vec3, Vec3> edgeRotationVelocity(const ShapeDef& s, const Vec3& x,
                                            const Eigen::Quaterniond& q, double omega);
 
+/// The same about the bottom edge that faces the horizontal direction dir (world, need not be
+/// unit): the edge of the face whose normal is closest to dir (a domino pushed along its row
+/// tips over its front edge, one pushed sideways over its side edge), rotating towards dir.
+std::pair<Vec3, Vec3> edgeRotationVelocityToward(const ShapeDef& s, const Vec3& x,
+                                                 const Eigen::Quaterniond& q, double omega,
+                                                 const Vec3& dir);
+
 /// Static floor overlap of a body of mass m on one contact: m g / (k_n / 2) (m).
 double staticFloorOverlap(const SimConfig& cfg, double mass);
 

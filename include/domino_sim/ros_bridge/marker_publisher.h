@@ -57,10 +57,14 @@ class MarkerPublisher {
   std::string bag_topic_;
   std::string prefix_;  // frame prefix  // the resolved topic name, as a bag of a subscriber would have it
   std::string mode_ = "mesh";
-  std::vector<geometry_msgs::Point> mesh_;  // triangle list, body frame
-  std::string mesh_file_;                   // shared mode: file:// URI of the STL
-  core::Vec3 size_ = core::Vec3::Zero();    // full box size (m)
-  double row_start_ = 0.0, row_end_ = 0.0;
+  // per shape of the scene (a layout may have several sizes and squarenesses)
+  std::vector<std::vector<geometry_msgs::Point>> meshes_;  // triangle list, body frame
+  std::vector<std::string> mesh_files_;                    // shared mode: file:// URI of the STL
+  std::vector<core::Vec3> sizes_;                          // full box size (m)
+  const std::vector<geometry_msgs::Point>& meshOf(std::size_t body) const;
+  int shapeOf(std::size_t body) const;
+  double row_start_ = 0.0, row_end_ = 0.0;  // x extent of the dominoes (m)
+  double y_min_ = 0.0, y_max_ = 0.0;        // y extent
   std::vector<DominoLook> look_;
   double moving_speed_ = 0.0, standing_tilt_ = 0.0;  // from NodeOptions, set by setScene
   bool had_contacts_ = false;

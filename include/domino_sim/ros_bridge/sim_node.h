@@ -15,6 +15,9 @@
 #include <memory>
 #include <string>
 
+#include <geometry_msgs/PointStamped.h>
+
+#include "domino_sim/PushDomino.h"
 #include "domino_sim/Restart.h"
 #include "domino_sim/Step.h"
 #include "domino_sim/WaveConfig.h"
@@ -60,6 +63,9 @@ class SimNode : private core::RunnerSink {
   bool onResume(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool onStep(Step::Request& req, Step::Response& res);
   bool onPush(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
+  bool onPushDomino(PushDomino::Request& req, PushDomino::Response& res);
+  /// rviz's "Publish Point": push the domino nearest the point along its own row direction
+  void onClickedPoint(const geometry_msgs::PointStamped& p);
   bool onRecord(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
   void onReconfigure(WaveConfig& c, uint32_t level);
   WaveConfig currentConfig() const;
@@ -85,6 +91,8 @@ class SimNode : private core::RunnerSink {
   std::unique_ptr<core::EpisodeRunner> runner_;
   ros::Publisher clock_pub_, state_pub_;
   ros::ServiceServer srv_restart_, srv_pause_, srv_resume_, srv_step_, srv_push_, srv_record_;
+  ros::ServiceServer srv_push_domino_;
+  ros::Subscriber clicked_sub_;
   ros::WallTimer timer_;
   boost::recursive_mutex dr_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<WaveConfig>> dr_;

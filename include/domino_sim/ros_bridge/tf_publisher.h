@@ -5,7 +5,8 @@
 
 #include <geometry_msgs/TransformStamped.h>
 #include <tf2_ros/static_transform_broadcaster.h>
-#include <tf2_ros/transform_broadcaster.h>
+#include <ros/node_handle.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <string>
 #include <vector>
@@ -22,7 +23,10 @@ inline std::string dominoFrame(const std::string& prefix, std::size_t i) { retur
 
 class TfPublisher {
  public:
-  explicit TfPublisher(BagRecorder* bag) : bag_(bag) {}
+  /// Publishes /tf itself (not through tf2_ros::TransformBroadcaster), so that a subscriber
+  /// that connects later gets every frame at once, from the connect callback, even while the
+  /// node idles and sends nothing else (only to that subscriber: the others see no repeat).
+  explicit TfPublisher(BagRecorder* bag);
   /// A new scene: the next publish sends every frame.
   void reset(std::size_t count);
   /// Returns the number of transforms sent (0: nothing moved, or the stamp did not advance).
@@ -32,7 +36,7 @@ class TfPublisher {
   void setFramePrefix(const std::string& prefix) { prefix_ = prefix; }
 
  private:
-  tf2_ros::TransformBroadcaster br_;
+  ros::Publisher pub_;
   tf2_ros::StaticTransformBroadcaster static_br_;
   BagRecorder* bag_;
   std::string prefix_;
@@ -40,6 +44,7 @@ class TfPublisher {
   std::vector<core::Quat> last_q_;
   std::vector<std::uint8_t> sent_;
   std::vector<geometry_msgs::TransformStamped> buf_;
+  std::vector<geometry_msgs::TransformStamped> latest_;  ///< the last sent frame of each body
   ros::Time last_stamp_;
 };
 
