@@ -11,6 +11,15 @@ from visualization_msgs.msg import MarkerArray
 NODE = "/domino_sim"
 
 
+def restart(**fields):
+    """Call the node's restart service; fields not given keep their 0 / empty (keep) value."""
+    from domino_sim.srv import Restart
+    req = dict(spacing_ratio=0.0, squareness=[], count=0, seed=0, mu_dd=0.0, mu_df=0.0,
+               restitution=0.0, omega0=0.0, params=[], layout="")
+    req.update(fields)
+    return rospy.ServiceProxy(NODE + "/restart", Restart)(**req)
+
+
 class Collector:
     """Subscribes to the node's outputs and keeps everything it receives; with full=True also
     the markers, /clock and a TF buffer (tf)."""

@@ -15,9 +15,7 @@ from domino_sim.msg import ContactEvent
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
 
-from domino_sim.srv import Restart
-
-from common import NODE, Collector
+from common import NODE, Collector, restart
 
 
 def node_rss_mb():
@@ -31,11 +29,6 @@ def node_rss_mb():
     raise RuntimeError("no VmRSS")
 
 
-def restart(**kw):
-    req = dict(spacing_ratio=0.0, squareness=[], count=0, seed=0, mu_dd=0.0, mu_df=0.0,
-               restitution=0.0, omega0=0.0, params=[])
-    req.update(kw)
-    return rospy.ServiceProxy(NODE + "/restart", Restart)(**req)
 
 
 class TestFaults(unittest.TestCase):

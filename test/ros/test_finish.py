@@ -12,9 +12,7 @@ import rospy
 import rostest
 from std_srvs.srv import Trigger
 
-from domino_sim.srv import Restart
-
-from common import NODE, Collector
+from common import NODE, Collector, restart
 
 
 class TestFinish(unittest.TestCase):
@@ -66,9 +64,7 @@ class TestFinish(unittest.TestCase):
 
     def test_3_a_restart_runs_to_its_own_end(self):
         ep = self.c.last_state().episode
-        res = rospy.ServiceProxy(NODE + "/restart", Restart)(
-            spacing_ratio=1.8, squareness=[7.0], count=20, seed=0, mu_dd=0.0, mu_df=0.0,
-            restitution=0.0, omega0=0.0, params=[])
+        res = restart(spacing_ratio=1.8, squareness=[7.0], count=20)
         self.assertTrue(res.success, res.message)
         s = self.wait_finished(ep + 1)
         self.assertIsNotNone(s)

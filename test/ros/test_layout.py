@@ -11,16 +11,9 @@ import rostest
 from geometry_msgs.msg import PointStamped
 from visualization_msgs.msg import Marker
 
-from domino_sim.srv import PushDomino, Restart
+from domino_sim.srv import PushDomino
 
-from common import NODE, Collector
-
-
-def restart(**kw):
-    req = dict(spacing_ratio=0.0, squareness=[], count=0, seed=0, mu_dd=0.0, mu_df=0.0,
-               restitution=0.0, omega0=0.0, params=[], layout="")
-    req.update(kw)
-    return rospy.ServiceProxy(NODE + "/restart", Restart)(**req)
+from common import NODE, Collector, restart
 
 
 def push(domino, direction="", omega=0.0):

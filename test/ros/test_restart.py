@@ -13,18 +13,11 @@ from dynamic_reconfigure.client import Client
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from visualization_msgs.msg import Marker
 
-from domino_sim.srv import Restart
-
-from common import NODE, Collector
+from common import NODE, Collector, restart
 
 T = 0.0077
 
 
-def restart(**kw):
-    req = dict(spacing_ratio=0.0, squareness=[], count=0, seed=0, mu_dd=0.0, mu_df=0.0,
-               restitution=0.0, omega0=0.0, params=[])
-    req.update(kw)
-    return rospy.ServiceProxy(NODE + "/restart", Restart)(**req)
 
 
 class TestRestart(unittest.TestCase):
