@@ -7,26 +7,15 @@ namespace domino_sim {
 namespace core {
 
 PairLaw makePairLaw(const ContactSpec& c, double m_i, double m_j, double mu) {
-  // effective mass 1/m_ij = 1/m_i + 1/m_j (m_j = inf for the floor gives m_ij = m_i)
-  const double m = std::isinf(m_j) ? m_i : m_i * m_j / (m_i + m_j);
-  PairLaw law;
-  // the floor has the particles' stiffnesses, so every contact uses k/2 in series
-  law.kn = 0.5 * c.kn;
-  law.kt = 0.5 * c.kt;
-  law.cn = 2.0 * c.eta_n * std::sqrt(m * law.kn);
-  law.ct = 2.0 * c.eta_t * std::sqrt(m * law.kt);
-  law.mu = mu;
-  law.spring = c.friction_model == FrictionModel::kSpring;
-  law.no_attraction = c.no_attraction;
-  law.liggghts_cap = c.tangential_cap == TangentialCap::kLiggghts;
-  law.total_cap = c.tangential_cap == TangentialCap::kTotal;
-  return law;
+  return makePairLaw(c, m_i, m_j, mu, 1.0, 1.0);
 }
 
 PairLaw makePairLaw(const ContactSpec& c, double m_i, double m_j, double mu, double s_i, double s_j) {
-  if (std::isinf(m_j)) s_j = s_i;
-  if (s_i == 1.0 && s_j == 1.0) return makePairLaw(c, m_i, m_j, mu);
+  // effective mass 1/m_ij = 1/m_i + 1/m_j (m_j = inf for the floor gives m_ij = m_i)
   const double m = std::isinf(m_j) ? m_i : m_i * m_j / (m_i + m_j);
+  // the floor has the particle's own stiffness; every contact has the two in series (k/2 for
+  // equal particles: 0.5 * s exactly, so that s = 1 is the paper's k/2 bit for bit)
+  if (std::isinf(m_j)) s_j = s_i;
   const double series = s_i == s_j ? 0.5 * s_i : s_i * s_j / (s_i + s_j);
   PairLaw law;
   law.kn = series * c.kn;
@@ -36,6 +25,8 @@ PairLaw makePairLaw(const ContactSpec& c, double m_i, double m_j, double mu, dou
   law.mu = mu;
   law.spring = c.friction_model == FrictionModel::kSpring;
   law.no_attraction = c.no_attraction;
+  law.liggghts_cap = c.tangential_cap == TangentialCap::kLiggghts;
+  law.total_cap = c.tangential_cap == TangentialCap::kTotal;
   return law;
 }
 

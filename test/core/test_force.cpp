@@ -195,6 +195,24 @@ TEST(ForceLaw, EffectiveMassAndSeriesStiffness) {
   EXPECT_NEAR(floor.ct, 2 * 0.194 * std::sqrt(0.004 * 2500.0), 1e-15);
 }
 
+TEST(ForceLaw, SizeScaledStiffnessKeepsEveryOtherSwitch) {
+  ContactSpec c;
+  c.tangential_cap = TangentialCap::kLiggghts;
+  // particles 1 and 3 times as stiff: in series 3/4 of k; the floor has the particle's own
+  const PairLaw pair = makePairLaw(c, 0.004, 0.006, 0.11, 1.0, 3.0);
+  EXPECT_DOUBLE_EQ(pair.kn, 0.75 * c.kn);
+  EXPECT_DOUBLE_EQ(pair.kt, 0.75 * c.kt);
+  EXPECT_TRUE(pair.liggghts_cap);
+  const PairLaw floor = makePairLaw(c, 0.004, INFINITY, 0.9, 2.0, 1.0);
+  EXPECT_DOUBLE_EQ(floor.kn, c.kn);
+  EXPECT_TRUE(floor.liggghts_cap);
+  // scale 1 is the unscaled law exactly
+  const PairLaw a = makePairLaw(c, 0.004, 0.006, 0.11), b = makePairLaw(c, 0.004, 0.006, 0.11, 1.0, 1.0);
+  EXPECT_EQ(a.kn, b.kn);
+  EXPECT_EQ(a.cn, b.cn);
+  EXPECT_EQ(a.ct, b.ct);
+}
+
 TEST(ForceLaw, NoAttraction) {
   ContactSpec c;
   const PairLaw law = makePairLaw(c, 0.004, 0.004, 0.11);
