@@ -226,15 +226,23 @@ std::uint64_t EpisodeRunner::step(std::uint64_t n) {
   return done;
 }
 
-bool EpisodeRunner::push(double omega) {
-  if (world_->status() == WorldStatus::kError) return false;
-  if (!(omega > 0.0)) omega = cfg_.scene.omega0 > 0.0 ? cfg_.scene.omega0 : SimConfig().scene.omega0;
-  world_->push(0, omega);
+double EpisodeRunner::pushOmega(double omega) const {
+  if (omega > 0.0) return omega;
+  return cfg_.scene.omega0 > 0.0 ? cfg_.scene.omega0 : SimConfig().scene.omega0;
+}
+
+void EpisodeRunner::setOff() {
   pushed_ = true;
   push_time_ = world_->time();
   end_ = WaveEnd::kRunning;
   end_time_ = std::numeric_limits<double>::quiet_NaN();
   reanchor();
+}
+
+bool EpisodeRunner::push(double omega) {
+  if (world_->status() == WorldStatus::kError) return false;
+  world_->push(0, pushOmega(omega));
+  setOff();
   return true;
 }
 
@@ -244,20 +252,15 @@ std::string EpisodeRunner::pushDomino(std::size_t i, double omega, const Vec3* d
   if (i >= world_->bodyCount())
     return "domino: " + std::to_string(i + 1) + " is out of range; allowed [1, " +
            std::to_string(world_->bodyCount()) + "]";
-  if (!(omega > 0.0)) omega = cfg_.scene.omega0 > 0.0 ? cfg_.scene.omega0 : SimConfig().scene.omega0;
   World& w = *world_;
   const ShapeDef& def = w.model().shapes[w.model().shape[i]];
   const Vec3 x = w.state().x[i];
   const Quat q = w.state().q[i];
   const Vec3 d = dir ? *dir : Vec3(q.toRotationMatrix().col(0));
   if (!(std::hypot(d.x(), d.y()) > 1e-12)) return "direction: not horizontal; give a heading";
-  const auto vw = edgeRotationVelocityToward(def, x, q, omega, d);
+  const auto vw = edgeRotationVelocityToward(def, x, q, pushOmega(omega), d);
   w.setBodyState(i, x, q, vw.first, vw.second);
-  pushed_ = true;
-  push_time_ = w.time();
-  end_ = WaveEnd::kRunning;
-  end_time_ = std::numeric_limits<double>::quiet_NaN();
-  reanchor();
+  setOff();
   return "";
 }
 

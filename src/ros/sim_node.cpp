@@ -366,10 +366,8 @@ bool SimNode::onPush(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& r
     res.message = "the scene is in error (" + runner_->world().errorMessage() + "); restart it first";
     return true;
   }
-  const core::SimConfig& c = runner_->config();
-  const double omega = c.scene.omega0 > 0.0 ? c.scene.omega0 : core::SimConfig().scene.omega0;
   res.success = true;
-  res.message = "pushed domino_1 with " + fmt(omega) + " rad/s";
+  res.message = "pushed domino_1 with " + fmt(runner_->pushOmega(0.0)) + " rad/s";
   return true;
 }
 

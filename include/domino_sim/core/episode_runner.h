@@ -103,6 +103,9 @@ class EpisodeRunner {
   /// nullptr: along its own face normal, the way its row runs) with omega (rad/s; <= 0 as in
   /// push()). "" or why not (no such domino, the world in error). Sets the wave off like push().
   std::string pushDomino(std::size_t i, double omega, const Vec3* dir);
+  /// The angular speed a push with omega uses: omega if > 0, else the config's omega0, or the
+  /// paper's when that is 0 (rad/s).
+  double pushOmega(double omega) const;
 
   /// Live options (no restart): pacing re-anchors at a new real-time factor.
   void setRealTimeFactor(double rtf);
@@ -133,6 +136,8 @@ class EpisodeRunner {
   void checkEnd();
   void emitFrame(bool refresh_all);
   void reanchor();
+  /// A push has set the wave off: the quiet time counts from now, and it has not ended.
+  void setOff();
   SimConfig sceneConfigFor(const SimConfig& cfg) const;
 
   RunnerOptions opt_;
