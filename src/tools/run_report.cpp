@@ -87,13 +87,14 @@ nlohmann::json layoutJson(const RunResult& r) {
 RunResult runRow(const core::SimConfig& cfg) {
   RunResult r;
   r.cfg = cfg;
-  core::World world(cfg);
-  if (!cfg.scene.layout.empty()) {
-    r.has_layout = true;
+  // a layout is read (and checked) once: the report needs its branches, the World its scene
+  r.has_layout = !cfg.scene.layout.empty();
+  if (r.has_layout) {
     const std::string err = core::loadLayoutFile(cfg.scene.layout, cfg, &r.layout);
-    if (!err.empty()) throw std::invalid_argument(err);  // World(cfg) has read it already
-    r.first_hit.assign(world.bodyCount(), kNoValue);
+    if (!err.empty()) throw std::invalid_argument(err);
   }
+  core::World world(cfg, r.has_layout ? core::layoutScene(cfg, r.layout) : core::dominoRow(cfg));
+  if (r.has_layout) r.first_hit.assign(world.bodyCount(), kNoValue);
   world.setFloorEvents(false);
   r.pitch = world.scene().pitch;
   const double dt = cfg.solver.dt;
