@@ -24,7 +24,8 @@ struct LayoutError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-std::string num(double v) {
+// a computed length or angle for a message, to 6 digits (values a user wrote: formatNumber)
+std::string approx(double v) {
   std::ostringstream os;
   os.precision(6);
   os << v;
@@ -45,6 +46,15 @@ void checkKeys(const YAML::Node& n, const std::string& where, const std::vector<
   }
 }
 
+// v within bounds b, else the error naming where.key, the value and the range (as the
+// parameter table words it)
+void checkRange(double v, const std::string& where, const std::string& key, const ParamBounds& b,
+                const std::string& unit) {
+  if (!(std::isfinite(v) && b.contains(v)))
+    fail(where + "." + key + ": " + formatNumber(v) + " is out of range; allowed " + b.text() +
+         (unit.empty() ? "" : " " + unit));
+}
+
 // a number in [lo, hi] (open ends as flagged), named by where.key
 double number(const YAML::Node& n, const std::string& where, const std::string& key, double lo,
               double hi, bool lo_open, bool hi_open, const std::string& unit) {
@@ -54,16 +64,13 @@ double number(const YAML::Node& n, const std::string& where, const std::string& 
   } catch (const YAML::Exception&) {
     fail(where + "." + key + ": '" + n.as<std::string>("?") + "' is not a number");
   }
-  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  if (!ok)
-    fail(where + "." + key + ": " + num(v) + " is out of range; allowed " + (lo_open ? "(" : "[") +
-         num(lo) + ", " + num(hi) + (hi_open ? ")" : "]") + (unit.empty() ? "" : " " + unit));
+  checkRange(v, where, key, ParamBounds{lo, hi, lo_open, hi_open}, unit);
   return v;
 }
 
 int count(const YAML::Node& n, const std::string& where) {
   const double v = number(n, where, "count", 1, kMaxDominoes, false, false, "");
-  if (v != std::floor(v)) fail(where + ".count: " + num(v) + " is not an integer");
+  if (v != std::floor(v)) fail(where + ".count: " + formatNumber(v) + " is not an integer");
   return static_cast<int>(v);
 }
 
@@ -240,11 +247,9 @@ class Builder {
       c.s += d;
       c.scale = new_scale;
       place(c, where, b);
-      if (out_->dominoes.size() > kMaxDominoes)
-        fail(where + ": the layout has more than " + std::to_string(kMaxDominoes) + " dominoes");
     }
     if (static_cast<int>(out_->dominoes.size()) == before)
-      fail(where + ": no domino fits (radius " + num(radius) + " m, angle " + num(total / kDeg) +
+      fail(where + ": no domino fits (radius " + formatNumber(radius) + " m, angle " + approx(total / kDeg) +
            " deg at this spacing); give a larger angle or a count");
   }
 
@@ -273,6 +278,12 @@ class Builder {
     }
   }
 
+  void add(const LayoutDomino& d) {
+    if (out_->dominoes.size() >= kMaxDominoes)
+      fail(d.element + ": the layout has more than " + std::to_string(kMaxDominoes) + " dominoes");
+    out_->dominoes.push_back(d);
+  }
+
   void place(Cursor& c, const std::string& where, int b) {
     LayoutDomino d;
     d.x = c.x;
@@ -282,7 +293,7 @@ class Builder {
     d.squareness = c.sq;
     d.s = c.s;
     d.element = where;
-    out_->dominoes.push_back(d);
+    add(d);
     c.last = static_cast<int>(out_->dominoes.size()) - 1;
     if (b >= 0) out_->branches[b].dominoes.push_back(c.last);
   }
@@ -308,12 +319,10 @@ class Builder {
     if (has_z) {
       const double z0 = restZ(size, sq);
       if (std::fabs(z - z0) > 1e-3)
-        fail(where + ": z = " + num(z) + " m: the domino does not stand on the floor (one of size " +
-             num(size) + " rests at z = " + num(z0) + " m); leave z out");
+        fail(where + ": z = " + formatNumber(z) + " m: the domino does not stand on the floor (one of size " +
+             formatNumber(size) + " rests at z = " + approx(z0) + " m); leave z out");
     }
-    out_->dominoes.push_back(d);
-    if (out_->dominoes.size() > kMaxDominoes)
-      fail(where + ": the layout has more than " + std::to_string(kMaxDominoes) + " dominoes");
+    add(d);
   }
 
   void poses(const YAML::Node& list, const Cursor& c) {
@@ -360,14 +369,10 @@ class Builder {
         if (out_->dominoes.empty() && row == 1) continue;  // a header line
         fail(at + ": '" + line + "' is not numbers x,y,yaw_deg[,size[,z]]");
       }
-      auto check = [&](double x, const char* key, double lo, double hi) {
-        if (!(std::isfinite(x) && x >= lo && x <= hi))
-          fail(at + "." + key + ": " + num(x) + " is out of range; allowed [" + num(lo) + ", " + num(hi) + "]");
-      };
-      check(v[0], "x", -1e4, 1e4);
-      check(v[1], "y", -1e4, 1e4);
-      check(v[2], "yaw", -3600, 3600);
-      check(v[3], "size", 0.01, 100);
+      checkRange(v[0], at, "x", ParamBounds::closed(-1e4, 1e4), "m");
+      checkRange(v[1], at, "y", ParamBounds::closed(-1e4, 1e4), "m");
+      checkRange(v[2], at, "yaw", ParamBounds::closed(-3600, 3600), "deg");
+      checkRange(v[3], at, "size", ParamBounds::closed(0.01, 100), "");
       pose(v[0], v[1], v[2], v[3], cells.size() == 5, v[4], c.sq, at);
     }
     if (out_->dominoes.empty()) fail("csv: '" + path + "' has no domino");
@@ -471,7 +476,7 @@ std::string checkLayoutOverlaps(const Layout& layout, const SimConfig& cfg) {
           if (overlap(a, footprint(ds[o], cfg, grow), 1e-9))
             return "domino " + std::to_string(k + 1) + " (" + ds[k].element + ") and domino " +
                    std::to_string(o + 1) + " (" + ds[o].element +
-                   ") overlap at the start (footprints, with position_noise " + num(grow) +
+                   ") overlap at the start (footprints, with position_noise " + formatNumber(grow) +
                    " m around each); move them apart";
         }
       }
