@@ -53,6 +53,7 @@ add_library(domino_sim_core
   src/core/metrics.cpp
   src/core/model.cpp
   src/core/narrow_phase.cpp
+  src/core/pair_batch.cpp
   src/core/param_table.cpp
   src/core/params.cpp
   src/core/scene.cpp
@@ -65,6 +66,12 @@ target_include_directories(domino_sim_core PUBLIC include ${EIGEN3_INCLUDE_DIRS}
 target_link_libraries(domino_sim_core PUBLIC yaml-cpp tsl::robin_map)
 # calls inside the library need not go through the PLT (no symbol of it is interposed)
 target_compile_options(domino_sim_core PRIVATE -Wall -Wextra -fno-semantic-interposition)
+# the batched pair solver's copies per instruction set must give the same bits: no fused
+# multiply-adds; its lanes compute both sides of a select and take sqrt as an instruction,
+# which -fno-trapping-math and -fno-math-errno let the vectorizer do (the values are IEEE
+# either way; nothing reads the FP flags or errno)
+set_source_files_properties(src/core/pair_batch.cpp PROPERTIES COMPILE_OPTIONS
+  "-ffp-contract=off;-fno-trapping-math;-fno-math-errno")
 if(DOMINO_SIM_NATIVE)
   target_compile_options(domino_sim_core PUBLIC -march=native)
 endif()
@@ -133,7 +140,7 @@ if(CATKIN_ENABLE_TESTING)
   # core tests: plain gtest, no ROS master
   foreach(t superquadric contact contact_fuzz force world param_table params metrics scene mesh alloc golden
           model broad_phase contact_cache narrow_phase forces contact_state integrator sleep
-          world_rest episode_runner layout layout_physics hard_cases)
+          world_rest episode_runner layout layout_physics hard_cases pair_batch)
     catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp test/core/sim_test_context.cpp)
     target_include_directories(test_core_${t} PRIVATE test/core)
     target_link_libraries(test_core_${t} domino_sim_core ${GTEST_MAIN_LIBRARIES})

@@ -1,22 +1,20 @@
 #include "domino_sim/core/contact.h"
 
+#include "pair_batch.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace domino_sim {
 namespace core {
 
+using detail::Residual;
+using detail::ScaledEval;
+
 namespace {
 
 using Vec4 = Eigen::Vector4d;
 
-// F, gradient and Hessian of a posed shape at world point o + L z, with respect to the
-// scaled coordinate z (so that all quantities are O(1) for L ~ the smallest half length).
-struct ScaledEval {
-  double f;
-  Vec3 g;
-  Mat3 H;
-};
 
 inline ScaledEval evalScaled(const Superquadric& s, const Pose& p, const Vec3& o, double L,
                              const Vec3& z) {
@@ -58,10 +56,6 @@ struct Chol3 {
   }
 };
 
-struct Residual {
-  Vec4 r;
-  ScaledEval a, b;
-};
 
 inline Residual residual(const Superquadric& A, const Pose& pa, const Superquadric& B,
                          const Pose& pb, const Vec3& o, double L, const Vec3& z, double mu) {
@@ -285,32 +279,47 @@ ContactGeom floorContact(const Superquadric& s, const Pose& p) {
   return c;
 }
 
-ContactGeom pairContact(const Superquadric& A, const Pose& pa, const Superquadric& B,
-                        const Pose& pb, MidwayHistory& hist, SolveInfo* info,
-                        const PairSolverOptions& opt) {
-  SolveInfo local;
-  SolveInfo& si = info ? *info : local;
-  si = SolveInfo();
-  const double L = std::min(A.half().minCoeff(), B.half().minCoeff());
-  const Vec3 o = 0.5 * (pa.pos + pb.pos);
+namespace {
 
-  Vec3 z;
+// The frame of a pair solve and its warm start (pairContact's step 1 before Newton).
+struct PairStart {
+  double L;  ///< the smaller shape's smallest half length (m)
+  Vec3 o;    ///< the centres' midpoint (m)
+  Vec3 z;    ///< warm start, in units of L about o
   double mu;
-  bool ok = false;
-  Residual r;  // at the solution (set by the Newton solve that converged)
-  if (hist.count > 0) {
+  bool warm;  ///< the pair has a history: Newton starts from it
+};
+
+PairStart startPair(const Superquadric& A, const Pose& pa, const Superquadric& B,
+                    const Pose& pb, const MidwayHistory& hist) {
+  PairStart st;
+  st.L = std::min(A.half().minCoeff(), B.half().minCoeff());
+  st.o = 0.5 * (pa.pos + pb.pos);
+  st.warm = hist.count > 0;
+  st.z = Vec3::Zero();
+  st.mu = 1.0;
+  if (st.warm) {
     // warm start, linearly extrapolated from the last two solutions
     Vec3 x0 = hist.x[0];
-    mu = hist.mu[0];
+    st.mu = hist.mu[0];
     if (hist.count > 1) {
       x0 = 2.0 * hist.x[0] - hist.x[1];
       const double m2 = 2.0 * hist.mu[0] - hist.mu[1];
-      if (m2 > 0.5 * hist.mu[0]) mu = m2;
+      if (m2 > 0.5 * hist.mu[0]) st.mu = m2;
     }
-    z = (x0 - o) / L;
-    ok = newton(A, pa, B, pb, o, L, z, mu, opt.max_iterations, opt.step_tol, opt.residual_tol,
-                &si.iterations, &r);
+    st.z = (x0 - st.o) / st.L;
   }
+  return st;
+}
+
+// The rest of pairContact once the warm Newton solve has run (ok: it converged at (z, mu)
+// with residual r): a cold start when it did not, then the normal, the overlap, the point.
+ContactGeom finishPair(const Superquadric& A, const Pose& pa, const Superquadric& B,
+                       const Pose& pb, MidwayHistory& hist, SolveInfo& si,
+                       const PairSolverOptions& opt, const PairStart& st, bool ok, Vec3 z,
+                       double mu, Residual& r) {
+  const double L = st.L;
+  const Vec3& o = st.o;
   if (!ok) {
     // cold start: ellipsoids from the centres' midpoint, then raise the exponents
     si.cold = true;
@@ -413,6 +422,86 @@ ContactGeom pairContact(const Superquadric& A, const Pose& pa, const Superquadri
     hist.count = 0;
   }
   return c;
+}
+
+}  // namespace
+
+ContactGeom pairContact(const Superquadric& A, const Pose& pa, const Superquadric& B,
+                        const Pose& pb, MidwayHistory& hist, SolveInfo* info,
+                        const PairSolverOptions& opt) {
+  SolveInfo local;
+  SolveInfo& si = info ? *info : local;
+  si = SolveInfo();
+  const PairStart st = startPair(A, pa, B, pb, hist);
+  Vec3 z = st.z;
+  double mu = st.mu;
+  bool ok = false;
+  Residual r;  // at the solution (set by the Newton solve that converged)
+  if (st.warm)
+    ok = newton(A, pa, B, pb, st.o, st.L, z, mu, opt.max_iterations, opt.step_tol,
+                opt.residual_tol, &si.iterations, &r);
+  return finishPair(A, pa, B, pb, hist, si, opt, st, ok, z, mu, r);
+}
+
+void pairContactBatch(PairJob* jobs, int n, const PairSolverOptions& opt, PairBatchIsa isa) {
+  // every warm pair whose shapes have integer exponents goes through the lane kernel, in
+  // groups of pairs with the same exponents (a pair's result does not depend on the others
+  // in its group: the lanes do not mix); the others are solved one by one. Blocks of 32
+  // pairs keep the scratch on the stack (no allocation in a step).
+  constexpr int W = detail::kPairLanes, kBlock = 32;
+  for (int base = 0; base < n; base += kBlock) {
+    PairJob* J = jobs + base;
+    const int nb = std::min(kBlock, n - base);
+    PairStart starts[kBlock];
+    Vec3 zs[kBlock];
+    double mus[kBlock];
+    bool done[kBlock], ok[kBlock];
+    Residual rs[kBlock];
+    for (int i = 0; i < nb; ++i) {
+      J[i].info = SolveInfo();
+      starts[i] = startPair(*J[i].A, J[i].pa, *J[i].B, J[i].pb, *J[i].hist);
+      zs[i] = starts[i].z;
+      mus[i] = starts[i].mu;
+      done[i] = false;
+      ok[i] = false;
+    }
+    detail::PairLanes lanes;
+    for (int i = 0; i < nb; ++i) {
+      if (done[i] || !starts[i].warm || !J[i].A->integerExponents() ||
+          !J[i].B->integerExponents())
+        continue;
+      // a group: i and the next warm pairs with the same exponents
+      int idx[W];
+      int m = 0;
+      for (int k = i; k < nb && m < W; ++k) {
+        if (done[k] || !starts[k].warm || J[k].A->exponents() != J[i].A->exponents() ||
+            J[k].B->exponents() != J[i].B->exponents())
+          continue;
+        idx[m++] = k;
+        done[k] = true;
+      }
+      lanes.setShapes(*J[i].A, *J[i].B);
+      for (int l = 0; l < m; ++l) {
+        const int k = idx[l];
+        lanes.setLane(l, *J[k].A, J[k].pa, *J[k].B, J[k].pb, starts[k].o, starts[k].L, zs[k],
+                      mus[k]);
+      }
+      lanes.solve(m, opt.max_iterations, opt.step_tol, opt.residual_tol, isa);
+      for (int l = 0; l < m; ++l) {
+        const int k = idx[l];
+        ok[k] = lanes.getLane(l, zs[k], mus[k], rs[k], &J[k].info.iterations);
+      }
+    }
+    for (int i = 0; i < nb; ++i) {
+      PairJob& j = J[i];
+      if (!done[i] && starts[i].warm)
+        ok[i] = newton(*j.A, j.pa, *j.B, j.pb, starts[i].o, starts[i].L, zs[i], mus[i],
+                       opt.max_iterations, opt.step_tol, opt.residual_tol, &j.info.iterations,
+                       &rs[i]);
+      j.geom = finishPair(*j.A, j.pa, *j.B, j.pb, *j.hist, j.info, opt, starts[i], ok[i], zs[i],
+                          mus[i], rs[i]);
+    }
+  }
 }
 
 bool boxesOverlap(const Vec3& half_a, const Pose& pa, const Vec3& half_b, const Pose& pb,

@@ -173,6 +173,9 @@ ParamTable<SimConfig> buildTable() {
   t.real("broadphase_margin", "m", B::closed(0.0, 0.1), 1e-3,
          "the broad phase's boxes are enlarged by this, refreshed after a body moved this far",
          [](auto& c) -> auto& { return c.solver.broadphase_margin; });
+  t.boolean("pair_batch", true,
+            "solve the pair contacts of a step together, 8 at a time in SIMD lanes (false: one by one; they agree to rounding)",
+            [](auto& c) -> auto& { return c.solver.pair_batch; });
   t.boolean("sleep", true, "skip bodies that, with all they touch, have been still for sleep_time",
             [](auto& c) -> auto& { return c.solver.sleep; });
   t.real("sleep_speed", "m/s", B::openLo(0.0, 1.0), 2e-3,

@@ -46,6 +46,7 @@ World::World(const SimConfig& cfg, const Scene& scene, GhostTag) {
 
 void World::init(const Scene& scene, bool rest_groups) {
   scene_ = scene;
+  pair_opt_ = pairOptions(m_);
   const std::size_t n = scene.bodies.size();
   st_ = SimState();
   st_.x.resize(n);
@@ -86,6 +87,9 @@ void World::init(const Scene& scene, bool rest_groups) {
   }
   // scratch of the step loop, sized so that a wave does not reallocate it
   touched_.reserve(reserve);
+  jobs_.reserve(reserve);
+  job_contact_.reserve(reserve);
+  job_shift_.reserve(reserve);
   drop_.reserve(64);
   prev_.reserve(std::min<std::size_t>(n, 4096));
 
@@ -200,12 +204,36 @@ void World::gatherContacts(int body) {
 }
 
 void World::solveTouched(std::size_t from) {
+  if (!m_.cfg.solver.pair_batch) {
+    for (std::size_t n = from; n < touched_.size(); ++n) {
+      const int k = touched_[n];
+      if (predicting_) undo_.pairs.emplace_back(k, pairs_.at(k));
+      const PairLink& l = pairs_.link(k);
+      solvePair(m_, l.a, l.b, st_, bw_, eval_id_, pairs_.at(k), stats_);
+    }
+    return;
+  }
+  // the box tests, then the near pairs' solves together (pairContactBatch), then their
+  // results back into the contacts
+  jobs_.clear();
+  job_contact_.clear();
+  job_shift_.clear();
   for (std::size_t n = from; n < touched_.size(); ++n) {
     const int k = touched_[n];
     if (predicting_) undo_.pairs.emplace_back(k, pairs_.at(k));
     const PairLink& l = pairs_.link(k);
-    solvePair(m_, l.a, l.b, st_, bw_, eval_id_, pairs_.at(k), stats_);
+    PairJob job;
+    Vec3 shift;
+    if (!preparePair(m_, l.a, l.b, st_, bw_, eval_id_, pairs_.at(k), stats_, job, shift))
+      continue;
+    jobs_.push_back(job);
+    job_contact_.push_back(k);
+    job_shift_.push_back(shift);
   }
+  if (jobs_.empty()) return;
+  pairContactBatch(jobs_.data(), static_cast<int>(jobs_.size()), pair_opt_);
+  for (std::size_t n = 0; n < jobs_.size(); ++n)
+    finishPairSolve(jobs_[n], job_shift_[n], pairs_.at(job_contact_[n]), stats_);
 }
 
 void World::wakeBody(int k, Pass pass) {

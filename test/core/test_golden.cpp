@@ -1,16 +1,21 @@
-// The paper row, bit for bit, against the trajectories recorded from the pair-window
-// version of the core (commit f9cb4bc, candidate pairs (i, i+1) and (i, i+2) only).
+// The paper row, bit for bit, against recorded trajectories: a regression test of the core's
+// numerics. Any change to the last bits of a step shows here.
 //
 // Every state (position, orientation, velocity, angular velocity of every domino) is hashed
 // every 0.1 s over the whole wave (1.5 s), and so are the whole contact event stream and the
-// wave measurements. The broad phase finds more candidate pairs than the pair window did, but
-// on the paper row no extra pair ever touches, so the physics must not change by one bit.
+// wave measurements.
 //
-// The file test/data/golden_pair_window.txt was written by this same test with
-// DOMINO_SIM_GOLDEN_RECORD=<file> against the pair-window build. It uses only the public
-// World API, so it compiles against both versions. The hashes assume IEEE doubles and
-// Debian 12's g++ and libm with the project's flags (-O3, no -march=native): a different
-// compiler or libm may legitimately change last bits, and the test then says so.
+// History: from the pipeline's landing until 2026-12-16 the row was bit-identical to the
+// pair-window version of the core (commit f9cb4bc, candidate pairs (i, i+1) and (i, i+2) only,
+// the file golden_pair_window.txt). The batched pair solver (pairContactBatch, pair_batch)
+// sums in its own order, so test/data/golden_paper_row.txt was recorded anew from it, after
+// checking that the physics had not changed: v_inf over seeds 1-8 at s = 1.0, 1.8, 2.6 with
+// and without batching agree within the seed scatter (BENCHMARKS.md, "Batched pair solves").
+// Re-record (DOMINO_SIM_GOLDEN_RECORD=<file>) only for an intended change of the numerics,
+// with such a check. The hashes assume IEEE doubles and Debian 12's g++ and libm with the
+// project's flags (-O3, no -march=native): a different compiler or libm may legitimately
+// change last bits, and the test then says so. The batched solver gives the same bits with
+// every instruction set it dispatches to (test_pair_batch), so the CPU does not.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -129,12 +134,12 @@ std::vector<std::string> record(const Case& c) {
 }
 
 std::string goldenPath() {
-  return std::string(DOMINO_SIM_SOURCE_DIR) + "/test/data/golden_pair_window.txt";
+  return std::string(DOMINO_SIM_SOURCE_DIR) + "/test/data/golden_paper_row.txt";
 }
 
 }  // namespace
 
-TEST(Golden, PaperRowBitIdenticalToThePairWindowVersion) {
+TEST(Golden, PaperRowBitIdenticalToTheRecordedTrajectories) {
   if (const char* rec = std::getenv("DOMINO_SIM_GOLDEN_RECORD")) {
     std::ofstream out(rec);
     out << "# state hashes of the paper row, recorded by test/core/test_golden.cpp\n";
@@ -163,7 +168,7 @@ TEST(Golden, PaperRowBitIdenticalToThePairWindowVersion) {
       ASSERT_NE(it, golden.end()) << "no golden value for '" << name << " " << key << "'";
       if (it->second != value) ++mismatches;
       EXPECT_EQ(it->second, value)
-          << name << " " << key << ": the trajectory differs from the pair-window version "
+          << name << " " << key << ": the trajectory differs from the recorded one "
           << "(if the compiler, libm or flags changed, re-record with DOMINO_SIM_GOLDEN_RECORD)";
       if (mismatches > 2) break;  // the first differences say where; the rest is noise
     }

@@ -112,6 +112,9 @@ struct SolverSpec {
   /// the broad phase's boxes are enlarged by this, so that they need refreshing only after a
   /// body has moved this far (m)
   double broadphase_margin{};
+  /// solve the pair contacts of a step together, 8 at a time in SIMD lanes (false: one by
+  /// one; the two agree to rounding, not bit for bit)
+  bool pair_batch{};
   /// skip (sleep) bodies that, with every body they touch, have been still for sleep_time
   bool sleep{};
   double sleep_speed{};  ///< speed (and spin times radius) below which a body counts as still (m/s)

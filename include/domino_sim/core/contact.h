@@ -108,6 +108,35 @@ ContactGeom pairContact(const Superquadric& A, const Pose& pa, const Superquadri
                         const Pose& pb, MidwayHistory& hist, SolveInfo* info = nullptr,
                         const PairSolverOptions& opt = PairSolverOptions());
 
+/// One pair of a batched solve (pairContactBatch): the inputs of pairContact, and its
+/// results.
+struct PairJob {
+  const Superquadric* A = nullptr;
+  Pose pa;
+  const Superquadric* B = nullptr;
+  Pose pb;
+  MidwayHistory* hist = nullptr;  ///< warm start, updated as by pairContact
+  SolveInfo info;                 ///< out
+  ContactGeom geom;               ///< out
+};
+
+/// The instruction sets of the batched pair solver. Every one gives the same bits (the lanes
+/// do the same IEEE operations in the same order, without fused multiply-adds); kAuto takes
+/// the widest this CPU has.
+enum class PairBatchIsa { kAuto, kBaseline, kAvx2, kAvx512 };
+/// Whether this CPU (and build) can run isa.
+bool pairBatchIsaSupported(PairBatchIsa isa);
+/// "avx512", "avx2" or "baseline" (kAuto: the one it resolves to).
+const char* pairBatchIsaName(PairBatchIsa isa = PairBatchIsa::kAuto);
+
+/// pairContact for n pairs at once. The warm-started Newton solves of the pairs whose two
+/// shapes have integer exponents run together in SIMD lanes, 8 pairs of the same exponents at
+/// a time (jobs in order; the lanes do not mix, so a pair's result does not depend on the
+/// others); cold starts and other shapes are solved one by one. The result of a pair equals
+/// pairContact's to rounding (the lane kernel sums in its own order; test_pair_batch).
+void pairContactBatch(PairJob* jobs, int n, const PairSolverOptions& opt = PairSolverOptions(),
+                      PairBatchIsa isa = PairBatchIsa::kAuto);
+
 /// Penetration along a given unit direction u (A towards B): u . (s_A(u) - s_B(-u)).
 /// Its minimum over u is the penetration depth. Also returns the two support points.
 double overlapAlong(const Superquadric& A, const Pose& pa, const Superquadric& B,

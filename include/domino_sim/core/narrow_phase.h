@@ -16,6 +16,17 @@ namespace core {
 void solvePair(const Model& m, int a, int b, const SimState& st, const BodyWork& bw,
                std::uint64_t eval, PairContact& c, WorldStats& stats);
 
+/// The two halves of solvePair around the contact solve, for solving many pairs at once
+/// (pairContactBatch): preparePair runs the box test (false: not near, c updated, nothing to
+/// solve) and fills job in the pair's frame (moved by shift); finishPairSolve takes job's
+/// result back into c.
+bool preparePair(const Model& m, int a, int b, const SimState& st, const BodyWork& bw,
+                 std::uint64_t eval, PairContact& c, WorldStats& stats, PairJob& job,
+                 Vec3& shift);
+void finishPairSolve(const PairJob& job, const Vec3& shift, PairContact& c, WorldStats& stats);
+/// The pair solver's options for the model's contact settings.
+PairSolverOptions pairOptions(const Model& m);
+
 /// Geometry of body i with the floor at its current pose.
 inline ContactGeom floorGeometry(const Model& m, int i, const SimState& st, const BodyWork& bw) {
   return floorContact(m.shapeOf(i), Pose{st.x[i], bw.R[i]});

@@ -181,6 +181,10 @@ class World {
   // scratch of one step
   std::vector<int> touched_;         ///< contacts with an awake body, sorted by body pair
   std::vector<int> drop_;            ///< contacts whose broad-phase boxes separated
+  std::vector<PairJob> jobs_;        ///< the near pairs' solves (pairContactBatch)
+  std::vector<int> job_contact_;     ///< their contacts
+  std::vector<Vec3> job_shift_;      ///< and frames (preparePair)
+  PairSolverOptions pair_opt_;
   std::vector<BodyPose> prev_;       ///< start-of-step state of the awake bodies
   std::vector<int> fresh_;           ///< Heun: bodies without a history, and their slopes
   std::vector<Derivs> d0_;

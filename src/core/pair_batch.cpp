@@ -1,0 +1,378 @@
+// The midway Newton solve of up to 8 pairs at once (pair_batch.h). Every operation is
+// written as a loop over the lanes, which the compiler turns into vector instructions: one
+// copy of the kernel per instruction set (baseline x86-64 SSE2, AVX2, AVX-512), chosen at
+// run time, so that the default build stays portable (no -march=native). The file is built
+// with -ffp-contract=off: no copy fuses a multiply and an add, so all three give the same
+// bits (test_pair_batch checks it), and a trajectory does not depend on the machine's CPU.
+//
+// The algorithm is newton() of contact.cpp, lane by lane: the Schur-complement Newton step
+// with the unrolled Cholesky factor, the step bounds, the backtracking line search and the
+// same stopping rules. Lanes that have stopped are carried along (masked) until all have.
+#include "pair_batch.h"
+
+#include <cmath>
+#include <cstring>
+
+namespace domino_sim {
+namespace core {
+namespace detail {
+
+namespace {
+
+constexpr int W = kPairLanes;
+
+#define DS_INLINE __attribute__((always_inline)) inline
+#define LANES for (int l = 0; l < V; ++l)  // the V lanes a kernel copy works on
+
+// t^k lane by lane for one k shared by all lanes (no pow()); the same products as ipow() in
+// superquadric.cpp
+template <int V>
+DS_INLINE void ipowLanes(const double* t, int k, double* out) {
+  switch (k) {
+    case 0: LANES out[l] = 1.0; return;
+    case 1: LANES out[l] = t[l]; return;
+    case 2: LANES out[l] = t[l] * t[l]; return;
+    case 3: LANES out[l] = t[l] * t[l] * t[l]; return;
+    case 4: LANES { const double t2 = t[l] * t[l]; out[l] = t2 * t2; } return;
+    case 5: LANES { const double t2 = t[l] * t[l]; out[l] = t2 * t2 * t[l]; } return;
+    case 6: LANES { const double t3 = t[l] * t[l] * t[l]; out[l] = t3 * t3; } return;
+    case 8: LANES { const double t2 = t[l] * t[l], t4 = t2 * t2; out[l] = t4 * t4; } return;
+    default: break;
+  }
+  double r[W], b[W];
+  LANES r[l] = 1.0, b[l] = t[l];
+  while (k > 0) {
+    if (k & 1) LANES r[l] *= b[l];
+    LANES b[l] *= b[l];
+    k >>= 1;
+  }
+  LANES out[l] = r[l];
+}
+
+struct Shape {
+  const int* k;
+  const double* e;
+  const double* e1;
+  const double (*R)[W];
+  const double (*P)[W];
+  const double (*inv)[W];
+};
+
+// f, scaled gradient and Hessian (upper triangle) of a posed shape at o + L z
+template <int V>
+DS_INLINE void evalLanes(const Shape& s, const PairLanes& B, const double (*z)[W], double* f,
+                         double (*g)[W], double (*H)[W]) {
+  double y[3][W];
+  {
+    double d[3][W];
+    for (int i = 0; i < 3; ++i) LANES d[i][l] = B.o[i][l] + B.L[l] * z[i][l] - s.P[i][l];
+    for (int i = 0; i < 3; ++i)
+      LANES y[i][l] = s.R[i][l] * d[0][l] + s.R[3 + i][l] * d[1][l] + s.R[6 + i][l] * d[2][l];
+  }
+  double gr[3][W], hd[3][W];
+  LANES f[l] = -1.0;
+  for (int i = 0; i < 3; ++i) {
+    double t[W], pm2[W];
+    LANES t[l] = std::abs(y[i][l]) * s.inv[i][l];
+    ipowLanes<V>(t, s.k[i] - 2, pm2);
+    const double e = s.e[i], e1 = s.e1[i];
+    LANES {
+      const double pm1 = pm2[l] * t[l];
+      f[l] += pm1 * t[l];
+      gr[i][l] = (y[i][l] < 0.0 ? -1.0 : 1.0) * e * pm1 * s.inv[i][l];
+      hd[i][l] = e1 * pm2[l] * s.inv[i][l] * s.inv[i][l];
+    }
+  }
+  for (int r = 0; r < 3; ++r)
+    LANES g[r][l] = B.L[l] * (s.R[3 * r][l] * gr[0][l] + s.R[3 * r + 1][l] * gr[1][l] +
+                              s.R[3 * r + 2][l] * gr[2][l]);
+  static constexpr int kR[6] = {0, 0, 0, 1, 1, 2}, kC[6] = {0, 1, 2, 1, 2, 2};
+  for (int m = 0; m < 6; ++m) {
+    const int r = kR[m], c = kC[m];
+    LANES {
+      const double LL = B.L[l] * B.L[l];
+      H[m][l] = LL * (s.R[3 * r][l] * hd[0][l] * s.R[3 * c][l] +
+                      s.R[3 * r + 1][l] * hd[1][l] * s.R[3 * c + 1][l] +
+                      s.R[3 * r + 2][l] * hd[2][l] * s.R[3 * c + 2][l]);
+    }
+  }
+}
+
+struct Res {
+  double r[4][W];
+  double phi[W];
+  double fa[W], fb[W], ga[3][W], gb[3][W], Ha[6][W], Hb[6][W];
+};
+
+template <int V>
+DS_INLINE void residualLanes(const PairLanes& B, const double (*z)[W], const double* mu,
+                             Res& out) {
+  const Shape A{B.ka, B.ea, B.ea1, B.Ra, B.pa, B.ia};
+  const Shape S{B.kb, B.eb, B.eb1, B.Rb, B.pb, B.ib};
+  evalLanes<V>(A, B, z, out.fa, out.ga, out.Ha);
+  evalLanes<V>(S, B, z, out.fb, out.gb, out.Hb);
+  for (int i = 0; i < 3; ++i) LANES out.r[i][l] = out.ga[i][l] + mu[l] * mu[l] * out.gb[i][l];
+  LANES out.r[3][l] = out.fa[l] - out.fb[l];
+  LANES out.phi[l] = out.r[0][l] * out.r[0][l] + out.r[1][l] * out.r[1][l] +
+                     out.r[2][l] * out.r[2][l] + out.r[3][l] * out.r[3][l];
+}
+
+// finite (not inf, not NaN), in a form the vectorizer takes
+DS_INLINE bool finite(double x) { return x - x == 0.0; }
+
+// to[l] = from[l] where take[l] != 0 (a blend of whole residuals)
+template <int V>
+DS_INLINE void blend(const Res& from, Res& to, const double* take) {
+  auto b = [&](const double* f, double* t) { LANES t[l] = take[l] != 0.0 ? f[l] : t[l]; };
+  for (int i = 0; i < 4; ++i) b(from.r[i], to.r[i]);
+  b(from.phi, to.phi);
+  b(from.fa, to.fa);
+  b(from.fb, to.fb);
+  for (int i = 0; i < 3; ++i) b(from.ga[i], to.ga[i]), b(from.gb[i], to.gb[i]);
+  for (int i = 0; i < 6; ++i) b(from.Ha[i], to.Ha[i]), b(from.Hb[i], to.Hb[i]);
+}
+
+// Lane masks are doubles (1 or 0), the width of the data, so that every loop vectorizes.
+template <int V>
+DS_INLINE void newtonLanes(PairLanes& B, int n, int max_it, double step_tol, double res_tol) {
+  Res cur, trial;
+  residualLanes<V>(B, B.z, B.mu, cur);
+  double act[W], ok[W], iters[W];
+  LANES act[l] = l < n ? 1.0 : 0.0, ok[l] = 0.0, iters[l] = 0.0;
+  for (int it = 0; it < max_it; ++it) {
+    double any = 0.0;
+    LANES any += act[l];
+    if (any == 0.0) break;
+    LANES iters[l] = act[l] != 0.0 ? it + 1 : iters[l];
+    // M = H_A + mu^2 H_B, regularized; its Cholesky factor; the Schur complement step p
+    // (3 + 1), bounded by alpha. A failure (M not positive definite, a singular
+    // complement, a step not finite) stops the lane, not converged.
+    double p[4][W], alpha[W], pn[W], fail[W];
+    LANES {
+      const double mu = B.mu[l], m2 = mu * mu;
+      double M00 = cur.Ha[0][l] + m2 * cur.Hb[0][l], M10 = cur.Ha[1][l] + m2 * cur.Hb[1][l],
+             M20 = cur.Ha[2][l] + m2 * cur.Hb[2][l], M11 = cur.Ha[3][l] + m2 * cur.Hb[3][l],
+             M21 = cur.Ha[4][l] + m2 * cur.Hb[4][l], M22 = cur.Ha[5][l] + m2 * cur.Hb[5][l];
+      const double reg = 1e-10 * (1.0 + (M00 + M11 + M22));
+      M00 += reg, M11 += reg, M22 += reg;
+      // (three divisions, the reciprocals of the diagonal, instead of twelve)
+      const bool bad0 = !(M00 > 0.0);
+      const double i00 = 1.0 / std::sqrt(bad0 ? 1.0 : M00);
+      const double l10 = M10 * i00, l20 = M20 * i00;
+      const double d1 = M11 - l10 * l10;
+      const bool bad1 = !(d1 > 0.0);
+      const double i11 = 1.0 / std::sqrt(bad1 ? 1.0 : d1);
+      const double l21 = (M21 - l20 * l10) * i11;
+      const double d2 = M22 - l20 * l20 - l21 * l21;
+      const bool bad2 = !(d2 > 0.0);
+      const double i22 = 1.0 / std::sqrt(bad2 ? 1.0 : d2);
+      // L y = r, then L^T x = y, for r = the residual's first three and for b = 2 mu g_B
+      const double r0 = cur.r[0][l], r1 = cur.r[1][l], r2 = cur.r[2][l];
+      const double ya0 = r0 * i00, ya1 = (r1 - l10 * ya0) * i11,
+                   ya2 = (r2 - l20 * ya0 - l21 * ya1) * i22;
+      const double u12 = ya2 * i22, u11 = (ya1 - l21 * u12) * i11,
+                   u10 = (ya0 - l10 * u11 - l20 * u12) * i00;
+      const double b0 = 2.0 * mu * cur.gb[0][l], b1 = 2.0 * mu * cur.gb[1][l],
+                   b2 = 2.0 * mu * cur.gb[2][l];
+      const double yb0 = b0 * i00, yb1 = (b1 - l10 * yb0) * i11,
+                   yb2 = (b2 - l20 * yb0 - l21 * yb1) * i22;
+      const double u22 = yb2 * i22, u21 = (yb1 - l21 * u22) * i11,
+                   u20 = (yb0 - l10 * u21 - l20 * u22) * i00;
+      const double c0 = cur.ga[0][l] - cur.gb[0][l], c1 = cur.ga[1][l] - cur.gb[1][l],
+                   c2 = cur.ga[2][l] - cur.gb[2][l];
+      const double cu2 = c0 * u20 + c1 * u21 + c2 * u22;
+      const bool small = !(std::abs(cu2) > 1e-300);
+      const double p3 = (cur.r[3][l] - (c0 * u10 + c1 * u11 + c2 * u12)) / (small ? 1.0 : cu2);
+      const double p0 = -(u10 + u20 * p3), p1 = -(u11 + u21 * p3), p2 = -(u12 + u22 * p3);
+      p[0][l] = p0, p[1][l] = p1, p[2][l] = p2, p[3][l] = p3;
+      const bool bad = bad0 | bad1 | bad2 | small |
+                       !(finite(p0) & finite(p1) & finite(p2) & finite(p3));
+      fail[l] = bad ? 1.0 : 0.0;
+      // keep mu positive and steps bounded (z is in units of the smallest half length)
+      const double n3 = std::sqrt(p0 * p0 + p1 * p1 + p2 * p2);
+      pn[l] = n3;
+      double a = n3 > 2.0 ? 2.0 / n3 : 1.0;
+      a = mu + a * p3 < 0.1 * mu ? 0.9 * mu / std::abs(p3) : a;
+      alpha[l] = a;
+    }
+    LANES act[l] = fail[l] != 0.0 ? 0.0 : act[l];
+    // backtracking on the squared residual, every searching lane at its own alpha;
+    // the trial of the first pass is taken as it is (usually every lane accepts it); a lane
+    // that accepts a later, shorter step has it blended into acc
+    Res& acc = trial;  // the accepted trials
+    Res later;         // a later pass's trial
+    double searching[W], accepted[W];
+    LANES searching[l] = act[l], accepted[l] = 0.0;
+    for (int ls = 0; ls < 30; ++ls) {
+      double zt[3][W], mt[W];
+      for (int i = 0; i < 3; ++i) LANES zt[i][l] = B.z[i][l] + alpha[l] * p[i][l];
+      LANES mt[l] = B.mu[l] + alpha[l] * p[3][l];
+      Res& t = ls == 0 ? trial : later;
+      residualLanes<V>(B, zt, mt, t);
+      double now[W], more = 0.0;
+      LANES {
+        const bool good = (searching[l] != 0.0) & finite(t.phi[l]) &
+                          (t.phi[l] <= (1.0 - 1e-4 * alpha[l]) * cur.phi[l]);
+        now[l] = good ? 1.0 : 0.0;
+        accepted[l] = good ? 1.0 : accepted[l];
+        searching[l] = good ? 0.0 : searching[l];
+        alpha[l] = searching[l] != 0.0 ? 0.5 * alpha[l] : alpha[l];
+        more += searching[l];
+      }
+      if (ls > 0) blend<V>(later, acc, now);
+      if (more == 0.0) break;
+    }
+    double take[W];
+    LANES {
+      const bool a = act[l] != 0.0, got = accepted[l] != 0.0, ag = a & got;
+      const double step = alpha[l] * pn[l];
+      // no decrease possible: converged only if already at the residual floor
+      const double floor_ok = std::sqrt(cur.phi[l]) < res_tol ? 1.0 : 0.0;
+      take[l] = ag ? 1.0 : 0.0;
+      const double al = ag ? alpha[l] : 0.0;
+      B.z[0][l] = ag ? B.z[0][l] + al * p[0][l] : B.z[0][l];
+      B.z[1][l] = ag ? B.z[1][l] + al * p[1][l] : B.z[1][l];
+      B.z[2][l] = ag ? B.z[2][l] + al * p[2][l] : B.z[2][l];
+      B.mu[l] = ag ? B.mu[l] + al * p[3][l] : B.mu[l];
+      const bool conv = ((step < step_tol) & (std::sqrt(acc.phi[l]) < res_tol)) | (acc.phi[l] < 1e-30);
+      const double ok_got = conv ? 1.0 : ok[l];
+      const double ok_a = got ? ok_got : floor_ok;
+      ok[l] = a ? ok_a : ok[l];
+      act[l] = ag & !conv ? 1.0 : 0.0;
+    }
+    blend<V>(acc, cur, take);
+  }
+  LANES ok[l] = act[l] != 0.0 ? (std::sqrt(cur.phi[l]) < res_tol ? 1.0 : 0.0) : ok[l];
+  LANES {
+    B.ok[l] = ok[l] != 0.0;
+    B.iters[l] = static_cast<int>(iters[l]);
+    B.fa[l] = cur.fa[l];
+    B.fb[l] = cur.fb[l];
+    for (int i = 0; i < 3; ++i) B.ga[i][l] = cur.ga[i][l], B.gb[i][l] = cur.gb[i][l];
+    for (int i = 0; i < 6; ++i) B.Ha[i][l] = cur.Ha[i][l], B.Hb[i][l] = cur.Hb[i][l];
+  }
+}
+
+// The kernel for n lanes at the narrowest width that holds them (1, 2, 4 or 8): a lone pair
+// costs one pair's work. A lane's operations are the same at every width, so are its bits.
+DS_INLINE void solveWidth(PairLanes& B, int n, int max_it, double st, double rt) {
+  if (n <= 1) newtonLanes<1>(B, n, max_it, st, rt);
+  else if (n == 2) newtonLanes<2>(B, n, max_it, st, rt);
+  else if (n <= 4) newtonLanes<4>(B, n, max_it, st, rt);
+  else newtonLanes<8>(B, n, max_it, st, rt);
+}
+
+void solveBaseline(PairLanes& B, int n, int max_it, double st, double rt) {
+  solveWidth(B, n, max_it, st, rt);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+#define DS_HAVE_X86_VARIANTS 1
+__attribute__((target("avx2"))) void solveAvx2(PairLanes& B, int n, int max_it, double st,
+                                               double rt) {
+  solveWidth(B, n, max_it, st, rt);
+}
+__attribute__((target("avx512f"))) void solveAvx512(PairLanes& B, int n, int max_it, double st,
+                                                    double rt) {
+  solveWidth(B, n, max_it, st, rt);
+}
+#endif
+
+PairBatchIsa resolve(PairBatchIsa isa) {
+  if (isa != PairBatchIsa::kAuto) return pairBatchIsaSupported(isa) ? isa : PairBatchIsa::kBaseline;
+  static const PairBatchIsa best = pairBatchIsaSupported(PairBatchIsa::kAvx512) ? PairBatchIsa::kAvx512
+                                   : pairBatchIsaSupported(PairBatchIsa::kAvx2)
+                                       ? PairBatchIsa::kAvx2
+                                       : PairBatchIsa::kBaseline;
+  return best;
+}
+
+}  // namespace
+
+void PairLanes::setShapes(const Superquadric& A, const Superquadric& B) {
+  for (int i = 0; i < 3; ++i) {
+    ea[i] = A.exponents()[i];
+    eb[i] = B.exponents()[i];
+    ka[i] = static_cast<int>(ea[i]);
+    kb[i] = static_cast<int>(eb[i]);
+    ea1[i] = ea[i] * (ea[i] - 1.0);
+    eb1[i] = eb[i] * (eb[i] - 1.0);
+  }
+}
+
+void PairLanes::setLane(int l, const Superquadric& A, const Pose& a, const Superquadric& B,
+                        const Pose& b, const Vec3& origin, double scale, const Vec3& z0,
+                        double mu0) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) Ra[3 * r + c][l] = a.R(r, c), Rb[3 * r + c][l] = b.R(r, c);
+  for (int i = 0; i < 3; ++i) {
+    pa[i][l] = a.pos[i];
+    pb[i][l] = b.pos[i];
+    ia[i][l] = 1.0 / A.half()[i];
+    ib[i][l] = 1.0 / B.half()[i];
+    o[i][l] = origin[i];
+    z[i][l] = z0[i];
+  }
+  L[l] = scale;
+  mu[l] = mu0;
+}
+
+void PairLanes::solve(int n, int max_it, double step_tol, double res_tol, PairBatchIsa isa) {
+  // the unused lanes repeat lane 0
+  for (int l = n; l < W; ++l) {
+    for (int i = 0; i < 9; ++i) Ra[i][l] = Ra[i][0], Rb[i][l] = Rb[i][0];
+    for (int i = 0; i < 3; ++i) {
+      pa[i][l] = pa[i][0], pb[i][l] = pb[i][0], ia[i][l] = ia[i][0], ib[i][l] = ib[i][0];
+      o[i][l] = o[i][0], z[i][l] = z[i][0];
+    }
+    L[l] = L[0], mu[l] = mu[0];
+  }
+  switch (resolve(isa)) {
+#ifdef DS_HAVE_X86_VARIANTS
+    case PairBatchIsa::kAvx512: solveAvx512(*this, n, max_it, step_tol, res_tol); return;
+    case PairBatchIsa::kAvx2: solveAvx2(*this, n, max_it, step_tol, res_tol); return;
+#endif
+    default: solveBaseline(*this, n, max_it, step_tol, res_tol); return;
+  }
+}
+
+bool PairLanes::getLane(int l, Vec3& zl, double& mul, Residual& r, int* iterations) const {
+  zl = Vec3(z[0][l], z[1][l], z[2][l]);
+  mul = mu[l];
+  if (iterations) *iterations = iters[l];
+  r.a.f = fa[l];
+  r.b.f = fb[l];
+  static constexpr int kR[6] = {0, 0, 0, 1, 1, 2}, kC[6] = {0, 1, 2, 1, 2, 2};
+  for (int i = 0; i < 3; ++i) r.a.g[i] = ga[i][l], r.b.g[i] = gb[i][l];
+  for (int m = 0; m < 6; ++m) {
+    r.a.H(kR[m], kC[m]) = r.a.H(kC[m], kR[m]) = Ha[m][l];
+    r.b.H(kR[m], kC[m]) = r.b.H(kC[m], kR[m]) = Hb[m][l];
+  }
+  for (int i = 0; i < 3; ++i) r.r[i] = ga[i][l] + mul * mul * gb[i][l];
+  r.r[3] = fa[l] - fb[l];
+  return ok[l] != 0;
+}
+
+}  // namespace detail
+
+bool pairBatchIsaSupported(PairBatchIsa isa) {
+  switch (isa) {
+    case PairBatchIsa::kAuto:
+    case PairBatchIsa::kBaseline: return true;
+#ifdef DS_HAVE_X86_VARIANTS
+    case PairBatchIsa::kAvx2: return __builtin_cpu_supports("avx2");
+    case PairBatchIsa::kAvx512: return __builtin_cpu_supports("avx512f");
+#endif
+    default: return false;
+  }
+}
+
+const char* pairBatchIsaName(PairBatchIsa isa) {
+  switch (detail::resolve(isa)) {
+    case PairBatchIsa::kAvx512: return "avx512";
+    case PairBatchIsa::kAvx2: return "avx2";
+    default: return "baseline";
+  }
+}
+
+}  // namespace core
+}  // namespace domino_sim

@@ -1,0 +1,59 @@
+// Internal to the narrow phase (contact.cpp, pair_batch.cpp): the midway Newton solve of up
+// to kPairLanes pairs at once, in structure-of-arrays lanes (one pair per lane).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "domino_sim/core/contact.h"
+
+namespace domino_sim {
+namespace core {
+namespace detail {
+
+/// F, gradient and Hessian of a posed shape at world point o + L z, with respect to the
+/// scaled coordinate z (so that all quantities are O(1) for L ~ the smallest half length).
+struct ScaledEval {
+  double f;
+  Vec3 g;
+  Mat3 H;
+};
+
+/// The midway system's residual at (z, mu) and the two evaluations it came from.
+struct Residual {
+  Eigen::Vector4d r;
+  ScaledEval a, b;
+};
+
+constexpr int kPairLanes = 8;
+
+/// The lanes of one batched solve. All lanes share the two shapes' exponents (integers);
+/// the half lengths, poses, frames and warm starts are per lane. Lanes past the count given
+/// to solve() copy lane 0 (so that they compute finite numbers) and are ignored.
+struct alignas(64) PairLanes {
+  static constexpr int W = kPairLanes;
+  // shared: exponents of A and B (integer values), e_i and e_i (e_i - 1)
+  int ka[3], kb[3];
+  double ea[3], eb[3], ea1[3], eb1[3];
+  // per lane
+  double Ra[9][W], Rb[9][W];     ///< rotations, row-major (R(r, c) at [3 r + c])
+  double pa[3][W], pb[3][W];     ///< centres (m)
+  double ia[3][W], ib[3][W];     ///< inverse half lengths (1/m)
+  double o[3][W], L[W];          ///< frame origin (m) and scale (m)
+  double z[3][W], mu[W];         ///< in: warm start; out: solution
+  // out
+  int ok[W], iters[W];
+  double fa[W], fb[W], ga[3][W], gb[3][W], Ha[6][W], Hb[6][W];  ///< residual at the solution
+  //   (Hessians: upper triangle 00 01 02 11 12 22)
+
+  void setShapes(const Superquadric& A, const Superquadric& B);
+  void setLane(int l, const Superquadric& A, const Pose& a, const Superquadric& B,
+               const Pose& b, const Vec3& origin, double scale, const Vec3& z0, double mu0);
+  /// Damped Newton in every lane < n, as newton() in contact.cpp does for one pair.
+  void solve(int n, int max_it, double step_tol, double res_tol, PairBatchIsa isa);
+  /// Lane l's result: returns converged; z, mu and the residual at the solution.
+  bool getLane(int l, Vec3& z, double& mu, Residual& r, int* iterations) const;
+};
+
+}  // namespace detail
+}  // namespace core
+}  // namespace domino_sim
