@@ -41,4 +41,8 @@
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>benchmark</test_depend>
+
+  <!-- benchmarks only: bench/peers (target bench_peers) builds Bullet's box dominoes;
+       optional at configure time, never needed by all, tests or the node -->
+  <build_depend>bullet</build_depend>
 </package>

@@ -9,6 +9,8 @@ PKGS=(
   # toolchain and the DEM core's libraries
   build-essential cmake libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev robin-map-dev
   libgtest-dev libbenchmark-dev
+  # the side-by-side benchmark's Bullet peer (bench/peers, target bench_peers only)
+  libbullet-dev
   # ROS 1 from Debian (ros-core-dev alone lacks rostest, rosbash, tf2 and dynamic_reconfigure)
   ros-core-dev python3-rostest rosbash
   libtf2-ros-dev python3-tf2-ros libtf2-eigen-dev
