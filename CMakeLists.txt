@@ -127,6 +127,8 @@ if(benchmark_FOUND)
   add_executable(bench_step bench/bench_step.cpp)
   target_link_libraries(bench_step domino_sim_core benchmark::benchmark)
 endif()
+# side by side with LIGGGHTS and Bullet: `--target bench_peers` only (bench/peers/README.md)
+add_subdirectory(bench/peers)
 
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
