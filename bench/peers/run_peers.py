@@ -369,7 +369,10 @@ def main():
         ours_cpu = statistics.median(r["cpu"] for r in runs[paper])
         rows = []
         for kind, name, _ in engines:
-            seeds = list(range(1, a.rounds + 1)) if kind == "ours" else None
+            # our rows sample the placement noise by seed (paired with the reference's seeds),
+            # unless the setting turns it off (then they are compared as the peers are)
+            noisy = kind == "ours" and all(r["params"]["position_noise"] > 0 for r in runs[name])
+            seeds = list(range(1, a.rounds + 1)) if noisy else None
             rows.append(summarize(name, runs[name], ref, ours_cpu, seeds))
             if kind == "bt":
                 ir = [dict(r["interp"], cpu=r["cpu"], tool_cpu=r["tool_cpu"]) for r in runs[name]]
