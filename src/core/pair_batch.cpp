@@ -24,77 +24,47 @@ constexpr int W = kPairLanes;
 #define DS_INLINE __attribute__((always_inline)) inline
 #define LANES for (int l = 0; l < V; ++l)  // the V lanes a kernel copy works on
 
-// t^k lane by lane for one k shared by all lanes (no pow()); the same products as ipow() in
-// superquadric.cpp
-template <int V>
-DS_INLINE void ipowLanes(const double* t, int k, double* out) {
-  switch (k) {
-    case 0: LANES out[l] = 1.0; return;
-    case 1: LANES out[l] = t[l]; return;
-    case 2: LANES out[l] = t[l] * t[l]; return;
-    case 3: LANES out[l] = t[l] * t[l] * t[l]; return;
-    case 4: LANES { const double t2 = t[l] * t[l]; out[l] = t2 * t2; } return;
-    case 5: LANES { const double t2 = t[l] * t[l]; out[l] = t2 * t2 * t[l]; } return;
-    case 6: LANES { const double t3 = t[l] * t[l] * t[l]; out[l] = t3 * t3; } return;
-    case 8: LANES { const double t2 = t[l] * t[l], t4 = t2 * t2; out[l] = t4 * t4; } return;
-    default: break;
+// t^k for 0 <= k < 64 by binary powering in a fixed sequence of six squarings (no pow(), no
+// branch on the lane's data: the lanes' loop vectorizes; k is the same in every lane)
+DS_INLINE double ipow64(double t, int k) {
+  double r = 1.0, b = t;
+  for (int bit = 0; bit < 6; ++bit) {
+    r = ((k >> bit) & 1) ? r * b : r;
+    b *= b;
   }
-  double r[W], b[W];
-  LANES r[l] = 1.0, b[l] = t[l];
-  while (k > 0) {
-    if (k & 1) LANES r[l] *= b[l];
-    LANES b[l] *= b[l];
-    k >>= 1;
-  }
-  LANES out[l] = r[l];
+  return r;
 }
 
-struct Shape {
-  const int* k;
-  const double* e;
-  const double* e1;
-  const double (*R)[W];
-  const double (*P)[W];
-  const double (*inv)[W];
-};
-
-// f, scaled gradient and Hessian (upper triangle) of a posed shape at o + L z
-template <int V>
-DS_INLINE void evalLanes(const Shape& s, const PairLanes& B, const double (*z)[W], double* f,
-                         double (*g)[W], double (*H)[W]) {
-  double y[3][W];
-  {
-    double d[3][W];
-    for (int i = 0; i < 3; ++i) LANES d[i][l] = B.o[i][l] + B.L[l] * z[i][l] - s.P[i][l];
-    for (int i = 0; i < 3; ++i)
-      LANES y[i][l] = s.R[i][l] * d[0][l] + s.R[3 + i][l] * d[1][l] + s.R[6 + i][l] * d[2][l];
-  }
-  double gr[3][W], hd[3][W];
-  LANES f[l] = -1.0;
+// f, scaled gradient and Hessian (upper triangle) of the posed shape (R, P, inv, exponents
+// k, e, e (e - 1)) at o + L z, for lane l: written as scalar code, called inside one loop
+// over the lanes, so that the whole evaluation is one vectorized loop body (its
+// intermediates stay in registers)
+DS_INLINE void evalOne(const double (*R)[W], const double (*P)[W], const double (*inv)[W],
+                       const int* k, const double* e, const double* e1, const PairLanes& B,
+                       int l, double z0, double z1, double z2, double& f, double* g, double* H) {
+  const double L = B.L[l];
+  const double d0 = B.o[0][l] + L * z0 - P[0][l], d1 = B.o[1][l] + L * z1 - P[1][l],
+               d2 = B.o[2][l] + L * z2 - P[2][l];
+  double gr[3], hd[3];
+  f = -1.0;
   for (int i = 0; i < 3; ++i) {
-    double t[W], pm2[W];
-    LANES t[l] = std::abs(y[i][l]) * s.inv[i][l];
-    ipowLanes<V>(t, s.k[i] - 2, pm2);
-    const double e = s.e[i], e1 = s.e1[i];
-    LANES {
-      const double pm1 = pm2[l] * t[l];
-      f[l] += pm1 * t[l];
-      gr[i][l] = (y[i][l] < 0.0 ? -1.0 : 1.0) * e * pm1 * s.inv[i][l];
-      hd[i][l] = e1 * pm2[l] * s.inv[i][l] * s.inv[i][l];
-    }
+    const double y = R[i][l] * d0 + R[3 + i][l] * d1 + R[6 + i][l] * d2;
+    const double iv = inv[i][l];
+    const double t = std::abs(y) * iv;
+    const double pm2 = ipow64(t, k[i] - 2);
+    const double pm1 = pm2 * t;
+    f += pm1 * t;
+    gr[i] = (y < 0.0 ? -1.0 : 1.0) * e[i] * pm1 * iv;
+    hd[i] = e1[i] * pm2 * iv * iv;
   }
   for (int r = 0; r < 3; ++r)
-    LANES g[r][l] = B.L[l] * (s.R[3 * r][l] * gr[0][l] + s.R[3 * r + 1][l] * gr[1][l] +
-                              s.R[3 * r + 2][l] * gr[2][l]);
+    g[r] = L * (R[3 * r][l] * gr[0] + R[3 * r + 1][l] * gr[1] + R[3 * r + 2][l] * gr[2]);
+  const double LL = L * L;
   static constexpr int kR[6] = {0, 0, 0, 1, 1, 2}, kC[6] = {0, 1, 2, 1, 2, 2};
   for (int m = 0; m < 6; ++m) {
     const int r = kR[m], c = kC[m];
-    LANES {
-      const double LL = B.L[l] * B.L[l];
-      H[m][l] = LL * (s.R[3 * r][l] * hd[0][l] * s.R[3 * c][l] +
-                      s.R[3 * r + 1][l] * hd[1][l] * s.R[3 * c + 1][l] +
-                      s.R[3 * r + 2][l] * hd[2][l] * s.R[3 * c + 2][l]);
-    }
+    H[m] = LL * (R[3 * r][l] * hd[0] * R[3 * c][l] + R[3 * r + 1][l] * hd[1] * R[3 * c + 1][l] +
+                 R[3 * r + 2][l] * hd[2] * R[3 * c + 2][l]);
   }
 }
 
@@ -107,29 +77,43 @@ struct Res {
 template <int V>
 DS_INLINE void residualLanes(const PairLanes& B, const double (*z)[W], const double* mu,
                              Res& out) {
-  const Shape A{B.ka, B.ea, B.ea1, B.Ra, B.pa, B.ia};
-  const Shape S{B.kb, B.eb, B.eb1, B.Rb, B.pb, B.ib};
-  evalLanes<V>(A, B, z, out.fa, out.ga, out.Ha);
-  evalLanes<V>(S, B, z, out.fb, out.gb, out.Hb);
-  for (int i = 0; i < 3; ++i) LANES out.r[i][l] = out.ga[i][l] + mu[l] * mu[l] * out.gb[i][l];
-  LANES out.r[3][l] = out.fa[l] - out.fb[l];
-  LANES out.phi[l] = out.r[0][l] * out.r[0][l] + out.r[1][l] * out.r[1][l] +
-                     out.r[2][l] * out.r[2][l] + out.r[3][l] * out.r[3][l];
+  LANES {
+    double fa, fb, ga[3], gb[3], Ha[6], Hb[6];
+    const double z0 = z[0][l], z1 = z[1][l], z2 = z[2][l];
+    evalOne(B.Ra, B.pa, B.ia, B.ka, B.ea, B.ea1, B, l, z0, z1, z2, fa, ga, Ha);
+    evalOne(B.Rb, B.pb, B.ib, B.kb, B.eb, B.eb1, B, l, z0, z1, z2, fb, gb, Hb);
+    const double m2 = mu[l] * mu[l];
+    const double r0 = ga[0] + m2 * gb[0], r1 = ga[1] + m2 * gb[1], r2 = ga[2] + m2 * gb[2];
+    const double r3 = fa - fb;
+    out.r[0][l] = r0, out.r[1][l] = r1, out.r[2][l] = r2, out.r[3][l] = r3;
+    out.phi[l] = r0 * r0 + r1 * r1 + r2 * r2 + r3 * r3;
+    out.fa[l] = fa, out.fb[l] = fb;
+    for (int i = 0; i < 3; ++i) out.ga[i][l] = ga[i], out.gb[i][l] = gb[i];
+    for (int i = 0; i < 6; ++i) out.Ha[i][l] = Ha[i], out.Hb[i][l] = Hb[i];
+  }
 }
 
 // finite (not inf, not NaN), in a form the vectorizer takes
 DS_INLINE bool finite(double x) { return x - x == 0.0; }
 
-// to[l] = from[l] where take[l] != 0 (a blend of whole residuals)
+// to[l] = from[l] where take[l] != 0 (a blend of whole residuals), one loop over the lanes
 template <int V>
 DS_INLINE void blend(const Res& from, Res& to, const double* take) {
-  auto b = [&](const double* f, double* t) { LANES t[l] = take[l] != 0.0 ? f[l] : t[l]; };
-  for (int i = 0; i < 4; ++i) b(from.r[i], to.r[i]);
-  b(from.phi, to.phi);
-  b(from.fa, to.fa);
-  b(from.fb, to.fb);
-  for (int i = 0; i < 3; ++i) b(from.ga[i], to.ga[i]), b(from.gb[i], to.gb[i]);
-  for (int i = 0; i < 6; ++i) b(from.Ha[i], to.Ha[i]), b(from.Hb[i], to.Hb[i]);
+  LANES {
+    const bool t = take[l] != 0.0;
+    for (int i = 0; i < 4; ++i) to.r[i][l] = t ? from.r[i][l] : to.r[i][l];
+    to.phi[l] = t ? from.phi[l] : to.phi[l];
+    to.fa[l] = t ? from.fa[l] : to.fa[l];
+    to.fb[l] = t ? from.fb[l] : to.fb[l];
+    for (int i = 0; i < 3; ++i) {
+      to.ga[i][l] = t ? from.ga[i][l] : to.ga[i][l];
+      to.gb[i][l] = t ? from.gb[i][l] : to.gb[i][l];
+    }
+    for (int i = 0; i < 6; ++i) {
+      to.Ha[i][l] = t ? from.Ha[i][l] : to.Ha[i][l];
+      to.Hb[i][l] = t ? from.Hb[i][l] : to.Hb[i][l];
+    }
+  }
 }
 
 // Lane masks are doubles (1 or 0), the width of the data, so that every loop vectorizes.
