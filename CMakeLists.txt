@@ -133,7 +133,7 @@ if(CATKIN_ENABLE_TESTING)
   # core tests: plain gtest, no ROS master
   foreach(t superquadric contact contact_fuzz force world param_table params metrics scene mesh alloc golden
           model broad_phase contact_cache narrow_phase forces contact_state integrator sleep
-          world_rest episode_runner layout layout_physics hard_cases)
+          world_rest episode_runner layout layout_physics hard_cases onset)
     catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp test/core/sim_test_context.cpp)
     target_include_directories(test_core_${t} PRIVATE test/core)
     target_link_libraries(test_core_${t} domino_sim_core ${GTEST_MAIN_LIBRARIES})

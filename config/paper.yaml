@@ -32,6 +32,7 @@ mu_df: 0.90            # domino-floor (rubber sheet) friction (-); [0, 10]
 friction_model: spring # Eq. 2 spring with history, or dynamic: k_t delta_t term off (-); spring|dynamic
 overlap_model: support # pair overlap: support points along the midway normal, line through the midway point (LIGGGHTS), or least (the penetration depth, ~4x cost) (-); support|line|least
 tangential_cap: paper  # Coulomb cap: Eq. 2 (spring+damping <= mu kn dn) or liggghts (spring <= mu |Fn|, damping only sticking) or total (Eq. 2 against mu |Fn|) (-); paper|liggghts|total
+onset_correction: none # normal dashpot at a contact's first step: none (Eq. 1), fraction (x tau/dt) or midpoint (x 1/2 + tau/dt); doc/onset.md (-); none|fraction|midpoint
 no_attraction: true    # max(0, .) of Eq. (1); false only for checks (-); true|false
 
 # --- numerics ----------------------------------------------------------------------

@@ -1,5 +1,6 @@
 #include "domino_sim/core/force.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -27,17 +28,28 @@ PairLaw makePairLaw(const ContactSpec& c, double m_i, double m_j, double mu, dou
   law.no_attraction = c.no_attraction;
   law.liggghts_cap = c.tangential_cap == TangentialCap::kLiggghts;
   law.total_cap = c.tangential_cap == TangentialCap::kTotal;
+  law.onset = c.onset_correction;
   return law;
 }
 
+double onsetDashpotWeight(OnsetCorrection mode, double depth, double vn, double dt) {
+  if (mode == OnsetCorrection::kNone || !(vn < 0.0) || !(depth > 0.0)) return 1.0;
+  // the overlap grew at the approach speed since the onset, tau before this evaluation
+  const double frac = std::min(1.0, depth / (-vn * dt));
+  return mode == OnsetCorrection::kFraction ? frac : 0.5 + frac;
+}
+
 ContactForce contactForce(const PairLaw& law, const Vec3& n, double depth, const Vec3& vrel,
-                          double dt, Vec3& delta_t) {
+                          double dt, Vec3& delta_t, bool onset) {
   ContactForce out;
   out.vn = vrel.dot(n);
   const Vec3 vt = vrel - out.vn * n;
 
-  // normal: linear spring-dashpot, Eq. (1)
-  double fn = law.kn * depth - law.cn * out.vn;
+  // normal: linear spring-dashpot, Eq. (1); at a contact's first step the dashpot may be
+  // weighted for the part of the last step the contact already lasted (OnsetCorrection)
+  double fn = onset && law.onset != OnsetCorrection::kNone
+                  ? law.kn * depth - onsetDashpotWeight(law.onset, depth, out.vn, dt) * law.cn * out.vn
+                  : law.kn * depth - law.cn * out.vn;
   if (law.no_attraction && fn < 0.0) fn = 0.0;
 
   // tangential: Eq. (2), capped by mu k_n delta_n

@@ -4,7 +4,7 @@ namespace domino_sim {
 namespace core {
 
 ContactForce applyContactForce(const PairLaw& law, int a, int b, const ContactGeom& g, double dt,
-                               Vec3& delta_t, const SimState& st, BodyWork& bw) {
+                               Vec3& delta_t, const SimState& st, BodyWork& bw, bool onset) {
   // velocity of b relative to a at the contact point (the floor is at rest)
   const Vec3 rb = g.point - st.x[b];
   Vec3 vrel = st.v[b] + (bw.R[b] * st.w[b]).cross(rb);
@@ -13,7 +13,7 @@ ContactForce applyContactForce(const PairLaw& law, int a, int b, const ContactGe
     ra = g.point - st.x[a];
     vrel -= st.v[a] + (bw.R[a] * st.w[a]).cross(ra);
   }
-  const ContactForce cf = contactForce(law, g.normal, g.depth, vrel, dt, delta_t);
+  const ContactForce cf = contactForce(law, g.normal, g.depth, vrel, dt, delta_t, onset);
   bw.f[b] += cf.force;
   bw.tau[b] += rb.cross(cf.force);
   if (a >= 0) {

@@ -15,6 +15,9 @@ const char* toString(TangentialCap v) {
 const char* toString(OverlapModel v) {
   return v == OverlapModel::kSupport ? "support" : v == OverlapModel::kLine ? "line" : "least";
 }
+const char* toString(OnsetCorrection v) {
+  return v == OnsetCorrection::kNone ? "none" : v == OnsetCorrection::kFraction ? "fraction" : "midpoint";
+}
 const char* toString(MassModel v) { return v == MassModel::kCuboid ? "cuboid" : "superquadric"; }
 const char* toString(IntegratorType v) {
   switch (v) {
@@ -150,6 +153,15 @@ ParamTable<SimConfig> buildTable() {
       "LIGGGHTS' history model, the spring within mu |F_n| and damping only while sticking; or total, "
       "Eq. (2) against mu |F_n| (F_n with its damping)",
       [](auto& c) -> auto& { return c.contact.tangential_cap; });
+  t.enumeration<OnsetCorrection>(
+      "onset_correction",
+      {{"none", OnsetCorrection::kNone}, {"fraction", OnsetCorrection::kFraction},
+       {"midpoint", OnsetCorrection::kMidpoint}},
+      OnsetCorrection::kNone,
+      "normal dashpot at a contact's first step, tau = min(dt, overlap / approach speed) after its "
+      "onset: none (Eq. 1 as it is), fraction (times tau/dt) or midpoint (times 1/2 + tau/dt); "
+      "an experiment, doc/onset.md",
+      [](auto& c) -> auto& { return c.contact.onset_correction; });
   t.boolean("no_attraction", true, "clip the normal force at zero as in Eq. (1) (false only for checks)",
             [](auto& c) -> auto& { return c.contact.no_attraction; });
   // numerics

@@ -299,7 +299,10 @@ bool World::collide(Pass pass) {
            "or lower dt if the run is unstable");
       return false;
     }
-    c.state.force = applyContactForce(m_.lawOf(l.a, l.b), l.a, l.b, g, dt, c.state.delta_t, st_, bw_);
+    // a contact that did not touch at the last evaluation began within the last step (at
+    // the very first step every contact is as the scene set it: no onset)
+    c.state.force = applyContactForce(m_.lawOf(l.a, l.b), l.a, l.b, g, dt, c.state.delta_t, st_, bw_,
+                                      !c.state.active && st_.steps > 0);
   }
   const bool floor_ok = forEachFloor([&](int i) {
     ContactState& fs = floor_[i];
@@ -313,7 +316,8 @@ bool World::collide(Pass pass) {
            "this load; raise kn, or lower dt if the run is unstable");
       return false;
     }
-    fs.force = applyContactForce(m_.floorLawOf(i), -1, i, fs.geom, dt, fs.delta_t, st_, bw_);
+    fs.force = applyContactForce(m_.floorLawOf(i), -1, i, fs.geom, dt, fs.delta_t, st_, bw_,
+                                 !fs.active && st_.steps > 0);
     return true;
   });
   if (!floor_ok) return false;

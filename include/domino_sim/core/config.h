@@ -35,6 +35,17 @@ enum class TangentialCap {
               ///< the half of kLiggghts that changes the limit ("total")
 };
 
+/// The normal dashpot at the first evaluation of a new contact (doc/onset.md). The contact
+/// began between two steps, tau = min(dt, delta / v_n) before it is first seen (delta the
+/// overlap, v_n the approach speed), and the dashpot force 2 eta_n sqrt(m k) v_n that jumps
+/// from zero at the onset is weighted for that one evaluation.
+enum class OnsetCorrection {
+  kNone,      ///< Eq. (1) as it is: the full dashpot from the first step in contact ("none")
+  kFraction,  ///< dashpot times tau/dt, the fraction of the last step spent in contact ("fraction")
+  kMidpoint,  ///< dashpot times 1/2 + tau/dt: the sum dt * sum_j F(t_j) of every explicit
+              ///< scheme then has the dashpot's impulse from the onset on, to first order ("midpoint")
+};
+
 enum class MassModel {
   kSuperquadric,  ///< mass and inertia of the superquadric body itself
   kCuboid,        ///< mass and inertia of the cuboid with the same half lengths (paper's blockiness study)
@@ -77,6 +88,7 @@ struct ContactSpec {
   FrictionModel friction_model{};
   OverlapModel overlap_model{};  ///< pair overlap measure (the floor's is exact either way)
   TangentialCap tangential_cap{};
+  OnsetCorrection onset_correction{};  ///< the dashpot at a contact's first step (default none)
   /// Eq. (1) clips the normal force at zero (no attraction). false drops the max(0, .),
   /// for checks against the linear damped oscillator only.
   bool no_attraction{};
@@ -160,6 +172,7 @@ const char* toString(FrictionModel v);
 const char* toString(MassModel v);
 const char* toString(OverlapModel v);
 const char* toString(TangentialCap v);
+const char* toString(OnsetCorrection v);
 const char* toString(IntegratorType v);
 
 /// Restitution of the linear spring-dashpot without the zero clip,

@@ -21,6 +21,7 @@ struct PairLaw {
   bool no_attraction;
   bool liggghts_cap = false;  ///< TangentialCap::kLiggghts
   bool total_cap = false;     ///< TangentialCap::kTotal
+  OnsetCorrection onset = OnsetCorrection::kNone;  ///< the dashpot at a contact's first step
 };
 
 /// Law for a pair of bodies of masses m_i, m_j (m_j = infinity for the floor).
@@ -41,8 +42,15 @@ struct ContactForce {
 /// Evaluate the law. normal: unit, A to B; depth > 0; vrel: velocity of B relative to A
 /// at the contact point. delta_t (tangential spring, world frame) is updated: rotated
 /// onto the current tangent plane, integrated by vt*dt and capped by the Coulomb limit.
+/// onset: this is the contact's first evaluation in contact (it did not touch at the last
+/// step), where law.onset weights the normal dashpot (OnsetCorrection, doc/onset.md).
 ContactForce contactForce(const PairLaw& law, const Vec3& normal, double depth,
-                          const Vec3& vrel, double dt, Vec3& delta_t);
+                          const Vec3& vrel, double dt, Vec3& delta_t, bool onset = false);
+
+/// The weight of the normal dashpot at a contact's first evaluation (1 when mode is kNone or
+/// the contact is not approaching, vn >= 0): tau = min(dt, depth / -vn), then tau/dt
+/// (kFraction) or 1/2 + tau/dt (kMidpoint).
+double onsetDashpotWeight(OnsetCorrection mode, double depth, double vn, double dt);
 
 }  // namespace core
 }  // namespace domino_sim

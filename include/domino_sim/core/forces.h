@@ -21,8 +21,10 @@ inline void applyGravity(const Model& m, int i, BodyWork& bw) {
 /// Eqs. (1)-(2) at contact g between body a (-1: the floor) and body b (normal from a to
 /// b, depth > 0), from the relative velocity at the contact point; updates the tangential
 /// spring delta_t and adds the force to b and its reaction to a. Returns the force.
+/// onset: the contact's first evaluation in contact (contactForce).
 ContactForce applyContactForce(const PairLaw& law, int a, int b, const ContactGeom& g, double dt,
-                               Vec3& delta_t, const SimState& st, BodyWork& bw);
+                               Vec3& delta_t, const SimState& st, BodyWork& bw,
+                               bool onset = false);
 
 }  // namespace core
 }  // namespace domino_sim
