@@ -119,9 +119,12 @@ install(DIRECTORY include/domino_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTI
 # node.yaml, wave.rviz; launch/; the .cfg
 install(DIRECTORY config launch cfg DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-# benchmarks: the stability map (plain, BENCHMARKS.md), the kernels (Google Benchmark)
+# benchmarks: the stability map and the onset error (plain, BENCHMARKS.md), the kernels (Google Benchmark)
 add_executable(stability_map bench/stability_map.cpp)
 target_link_libraries(stability_map domino_sim_core)
+# binary collisions against dt and the contact onset's phase (doc/onset.md)
+add_executable(onset_error bench/onset_error.cpp)
+target_link_libraries(onset_error domino_sim_core)
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(bench_step bench/bench_step.cpp)
