@@ -3,7 +3,7 @@
 
     /usr/bin/python3 bench/runtime_vs_error.py [--seeds 4] [--out bench/runtime_vs_error.json]
         [--png doc/accuracy_runtime.png] [--check-dt 5e-6]
-        [--integrators ab3,verlet,euler,ab3:least] [--check-spacings 1.0,1.8,2.6 --check-seeds 1,2,3,4]
+        [--integrators ab3,verlet,euler,ab3:least,ab3:onset] [--check-spacings 1.0,1.8,2.6 --check-seeds 1,2,3,4]
     /usr/bin/python3 bench/runtime_vs_error.py --from bench/runtime_vs_error.json   # table/plot only
 
 For every spacing, seed, integrator and time step it runs the paper row (domino_run defaults
@@ -41,6 +41,21 @@ def run(exe, args):
         subprocess.run(["nice", "-n", "10", exe, "--quiet", "--json", f.name, "sample_dt=0.001"] + args,
                        check=False, stdout=subprocess.DEVNULL)
         return json.load(open(f.name))
+
+
+def treatment_args(treatment):
+    """The domino_run keys of a contact treatment (the part after ':' in --integrators): an
+    overlap model (line, least), onset (onset_correction=midpoint, doc/onset.md), or
+    key=value; several joined by '+'."""
+    out = []
+    for t in filter(None, treatment.split("+")):
+        if "=" in t:
+            out.append(t)
+        elif t == "onset":
+            out.append("onset_correction=midpoint")
+        else:
+            out.append("overlap_model=" + t)
+    return out
 
 
 def compare(r, ref):
@@ -177,7 +192,8 @@ def main():
     p.add_argument("--spacings", default="1.0,1.8,2.6")
     p.add_argument("--dts", default="1e-5,2.5e-5,5e-5,1e-4,2e-4", help="the smallest is the reference (AB3)")
     p.add_argument("--integrators", default="ab3,verlet,euler",
-                   help="integrator or integrator:overlap_model (a contact treatment; not run at the reference dt)")
+                   help="integrator or integrator:treatment, a contact treatment not run at the reference dt: "
+                        "an overlap_model (ab3:line), onset (onset_correction=midpoint) or key=value, '+'-joined")
     p.add_argument("--check-dt", type=float, default=5e-6)
     p.add_argument("--check-spacings", default="1.8")
     p.add_argument("--check-seeds", default="1,2,3,4")
@@ -198,13 +214,12 @@ def main():
                 ref = run(a.exe, base + ["integrator=ab3", "dt=%g" % ref_dt])
                 assert ref["status"] == "ok", "reference run failed"
                 for integ in a.integrators.split(","):
-                    name, _, overlap = integ.partition(":")
+                    name, _, treatment = integ.partition(":")
                     for dt in dts:
-                        if overlap and dt == ref_dt:
+                        if treatment and dt == ref_dt:
                             continue  # a contact-treatment variant is not run at the reference step
                         r = ref if (integ == "ab3" and dt == ref_dt) else \
-                            run(a.exe, base + ["integrator=" + name, "dt=%g" % dt]
-                                + (["overlap_model=" + overlap] if overlap else []))
+                            run(a.exe, base + ["integrator=" + name, "dt=%g" % dt] + treatment_args(treatment))
                         data["runs"].setdefault("%g|%s|%g" % (sp, integ, dt), []).append(dict(compare(r, ref), seed=seed))
                 if a.check_dt and sp in [float(x) for x in a.check_spacings.split(",")] \
                         and str(seed) in a.check_seeds.split(","):
