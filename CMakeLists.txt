@@ -126,9 +126,12 @@ install(DIRECTORY include/domino_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTI
 # node.yaml, wave.rviz; launch/; the .cfg
 install(DIRECTORY config launch cfg DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-# benchmarks: the stability map (plain, BENCHMARKS.md), the kernels (Google Benchmark)
+# benchmarks: the stability map and the onset error (plain, BENCHMARKS.md), the kernels (Google Benchmark)
 add_executable(stability_map bench/stability_map.cpp)
 target_link_libraries(stability_map domino_sim_core)
+# binary collisions against dt and the contact onset's phase (doc/onset.md)
+add_executable(onset_error bench/onset_error.cpp)
+target_link_libraries(onset_error domino_sim_core)
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(bench_step bench/bench_step.cpp)
@@ -142,7 +145,7 @@ if(CATKIN_ENABLE_TESTING)
   # core tests: plain gtest, no ROS master
   foreach(t superquadric contact contact_fuzz force world param_table params metrics scene mesh alloc golden
           model broad_phase contact_cache narrow_phase forces contact_state integrator sleep
-          world_rest episode_runner layout layout_physics hard_cases pair_batch)
+          world_rest episode_runner layout layout_physics hard_cases pair_batch onset)
     catkin_add_gtest(test_core_${t} test/core/test_${t}.cpp test/core/sim_test_context.cpp)
     target_include_directories(test_core_${t} PRIVATE test/core)
     target_link_libraries(test_core_${t} domino_sim_core ${GTEST_MAIN_LIBRARIES})
