@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
+#include <vector>
 
 #include "domino_sim/core/contact.h"
 #include "domino_sim/core/params.h"
@@ -88,16 +90,33 @@ void BM_PaperSceneWave(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperSceneWave)->Arg(0)->Arg(1)->ArgName("sleep")->Unit(benchmark::kMillisecond);
 
+// The kernels for equal exponents [e e e] of the paper's domino (half lengths 3.85 x 10.95 x
+// 21.6 mm), e = exp_x10 / 10: the integers 2, 4, 7, 10, 20 and the non-integers 7.3, 8.5
+// (issue 7). Integer exponents take the pow()-free paths, non-integers pow().
+void kernelExponents(benchmark::internal::Benchmark* b) {
+  for (int e : {20, 40, 70, 100, 200, 73, 85}) b->Arg(e);
+  b->ArgName("exp_x10");
+}
+
+Superquadric kernelShape(const benchmark::State& state) {
+  const double e = static_cast<double>(state.range(0)) / 10.0;
+  return Superquadric(Vec3(0.00385, 0.01095, 0.0216), Vec3(e, e, e));
+}
+
+// The touching pose of the pair kernels: a tilted by 0.35 rad (20 deg) about y leans on b,
+// upright; b is placed so that a's top front edge (its support point along +x) overlaps b's
+// back face by 0.2 mm, the depth of a typical contact of the wave.
+void touchingPair(const Superquadric& s, Pose* a, Pose* b) {
+  *a = Pose{Vec3(0.0, 0.0, 0.0216), Eigen::AngleAxisd(0.35, Vec3::UnitY()).toRotationMatrix()};
+  *b = Pose{Vec3(0.0, 0.0, 0.0216), Mat3::Identity()};
+  b->pos.x() = worldSupport(s, *a, Vec3::UnitX()).x() + s.half().x() - 2e-4;
+}
+
 // Two dominoes in edge-on-face contact, the pair moving a little each call (warm start).
 void BM_PairContactWarm(benchmark::State& state) {
-  const double e = static_cast<double>(state.range(0));
-  const Superquadric s(Vec3(0.00385, 0.01095, 0.0216), Vec3(e, e, e));
-  const double tilt = 0.35;
-  Pose a{Vec3(0.0, 0.0, 0.0216), Eigen::AngleAxisd(tilt, Vec3::UnitY()).toRotationMatrix()};
-  Pose b{Vec3(0.0, 0.0, 0.0216), Mat3::Identity()};
-  // place b so that a's top front edge just touches it
-  const Vec3 tip = worldSupport(s, a, Vec3::UnitX());
-  b.pos.x() = tip.x() + s.half().x() - 2e-4;
+  const Superquadric s = kernelShape(state);
+  Pose a, b;
+  touchingPair(s, &a, &b);
   MidwayHistory hist;
   double phase = 0.0;
   for (auto _ : state) {
@@ -108,37 +127,54 @@ void BM_PairContactWarm(benchmark::State& state) {
     benchmark::DoNotOptimize(g.depth);
   }
 }
-BENCHMARK(BM_PairContactWarm)->Arg(2)->Arg(7)->Arg(10)->Arg(20)->ArgName("exp");
+BENCHMARK(BM_PairContactWarm)->Apply(kernelExponents);
 
-// A new pair: continuation from ellipsoids.
+// A new pair, the same pose: continuation from ellipsoids (no history).
 void BM_PairContactCold(benchmark::State& state) {
-  const Superquadric s(Vec3(0.00385, 0.01095, 0.0216), Vec3(7, 7, 7));
-  Pose a{Vec3(0.0, 0.0, 0.0216), Eigen::AngleAxisd(0.35, Vec3::UnitY()).toRotationMatrix()};
-  Pose b{Vec3(0.0, 0.0, 0.0216), Mat3::Identity()};
-  b.pos.x() = worldSupport(s, a, Vec3::UnitX()).x() + s.half().x() - 2e-4;
+  const Superquadric s = kernelShape(state);
+  Pose a, b;
+  touchingPair(s, &a, &b);
   for (auto _ : state) {
     MidwayHistory hist;
     const ContactGeom g = pairContact(s, a, s, b, hist);
     benchmark::DoNotOptimize(g.depth);
   }
 }
-BENCHMARK(BM_PairContactCold);
+BENCHMARK(BM_PairContactCold)->Apply(kernelExponents);
 
-// Floor contact from the closed-form support point.
+// Floor contact from the closed-form support point: the domino rocking about 0.2 rad, over
+// 256 precomputed poses (so that the time is the kernel's, not the rotation's sin and cos).
 void BM_FloorContact(benchmark::State& state) {
-  const double e = static_cast<double>(state.range(0)) / 10.0;
-  const Superquadric s(Vec3(0.00385, 0.01095, 0.0216), Vec3(e, e, e));
-  Pose p{Vec3(0.0, 0.0, 0.0216), Eigen::AngleAxisd(0.2, Vec3::UnitY()).toRotationMatrix()};
-  double phase = 0.0;
+  const Superquadric s = kernelShape(state);
+  std::vector<Pose> poses;
+  for (int i = 0; i < 256; ++i)
+    poses.push_back(Pose{Vec3(0.0, 0.0, 0.0216),
+                         Eigen::AngleAxisd(0.2 + 0.01 * std::sin(0.1 * i), Vec3::UnitY()).toRotationMatrix()});
+  std::size_t i = 0;
   for (auto _ : state) {
-    phase += 1e-3;
-    Pose q = p;
-    q.R = Eigen::AngleAxisd(0.2 + 0.01 * std::sin(phase), Vec3::UnitY()).toRotationMatrix();
-    const ContactGeom g = floorContact(s, q);
+    const ContactGeom g = floorContact(s, poses[i]);
     benchmark::DoNotOptimize(g.depth);
+    i = (i + 1) & 255;
   }
 }
-BENCHMARK(BM_FloorContact)->Arg(20)->Arg(70)->Arg(73)->ArgName("exp_x10");
+BENCHMARK(BM_FloorContact)->Apply(kernelExponents);
+
+// One support point (body frame) over 256 precomputed random unit directions: the closed form
+// and its roots, nothing else.
+void BM_Support(benchmark::State& state) {
+  const Superquadric s = kernelShape(state);
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::vector<Vec3> dirs;
+  for (int i = 0; i < 256; ++i) dirs.push_back(Vec3(n(rng), n(rng), n(rng)).normalized());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Vec3 p = s.support(dirs[i]);
+    benchmark::DoNotOptimize(p.data());
+    i = (i + 1) & 255;
+  }
+}
+BENCHMARK(BM_Support)->Apply(kernelExponents);
 
 }  // namespace
 
