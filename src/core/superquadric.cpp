@@ -1,7 +1,12 @@
 #include "domino_sim/core/superquadric.h"
 
+#include <atomic>
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <mutex>
 #include <stdexcept>
+#include <string>
 
 namespace domino_sim {
 namespace core {
@@ -32,15 +37,200 @@ inline double ipow(double t, int k) {
 
 inline double sgn(double v) { return v < 0.0 ? -1.0 : 1.0; }
 
-// w^(1/k) with cheap special cases for the roots the paper's exponents need.
-inline double root(double w, double k) {
-  if (k == 1.0) return w;
-  if (k == 2.0) return std::sqrt(w);
-  if (k == 3.0) return std::cbrt(w);
-  if (k == 4.0) return std::sqrt(std::sqrt(w));
-  if (k == 6.0) return std::sqrt(std::cbrt(w));
-  if (k == 9.0) return std::cbrt(std::cbrt(w));
-  return std::pow(w, 1.0 / k);
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// k-th roots for integer k without libm (see intRoot in the header)
+//
+// w = m 2^E, m in [1, 2), E = k q + r with 0 <= r < k, so w^(1/k) = 2^q (2^r m)^(1/k). With
+// c_j = 1 + (j + 1/2)/64 the centre of the cell of m (its top 6 bits) and m = c_j (1 + g),
+// |g| <= 1/129:  (2^r m)^(1/k) = T (1 + G)^(1/k),  T = P_r C_j,
+// where P_r ~ 2^(r/k) and C_j ~ c_j^(1/k) are table values rounded to 26 significant bits, so
+// that their product T is exact in a double, and (1 + rho) = 2^r / P_r^k, c_j / C_j^k are
+// their k-th-power residuals, known to ~1e-18 (|rho| <= k 2^-26), so that x / T^k = 1 + G with
+// 1 + G = (1 + g)(1 + rho_r)(1 + rho_j), |G| < 0.0078. (1 + G)^(1/k) - 1 = S(G) = sum_{n=1..7} C(1/k, n) G^n
+// with a truncation error < 3e-19 for every k >= 2; G, S and T S carry absolute errors of
+// order 1e-18 (they are small numbers), so the single rounding of y = T + T S dominates:
+// the error is 0.5 ulp plus about 0.01 ulp (faithful, correctly rounded in most cases).
+// The scale 2^q is exact because the result is a normal number for k >= 2.
+
+namespace detail {
+
+namespace {
+
+constexpr int kMaxRoot = 64;
+constexpr int kCells = 64;      // cells of the mantissa m in [1, 2): its top 6 bits
+constexpr int kCellShift = 46;  // 52 - 6
+constexpr int kDivBias = 1100;  // E + k kDivBias >= 0 for every exponent E >= -1086
+constexpr std::uint64_t kMantMask = 0x000FFFFFFFFFFFFFull;
+
+inline std::uint64_t toBits(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+inline double fromBits(std::uint64_t b) {
+  double v;
+  std::memcpy(&v, &b, sizeof v);
+  return v;
+}
+
+// cell centres c_j = 1 + (j + 1/2)/64 (exact) and their reciprocals (rounded once)
+struct Cells {
+  double c[kCells], inv[kCells];
+  constexpr Cells() : c(), inv() {
+    for (int j = 0; j < kCells; ++j) {
+      c[j] = 1.0 + (j + 0.5) / kCells;
+      inv[j] = 1.0 / c[j];
+    }
+  }
+};
+constexpr Cells kCell;
+
+}  // namespace
+
+/// One table value v ~ a^(1/k) with 26 significant bits and rho = a / v^k - 1.
+struct RootEntry {
+  double v, rho;
+};
+
+struct IntRootK {
+  int k;
+  std::uint64_t magic;     ///< ceil(2^32 / k): floor(n / k) = (n magic) >> 32 for 0 <= n < 2^26
+  double b[7];             ///< C(1/k, n), n = 1..7: (1 + G)^(1/k) = 1 + sum b_n G^n + ...
+  RootEntry cell[kCells];  ///< c_j^(1/k)
+  RootEntry p2[kMaxRoot];  ///< 2^(r/k), r = 0..k-1
+};
+
+namespace {
+
+// v ~ a^(1/k) for a in [1, 2^k), rounded to 26 significant bits, and rho = a / v^k - 1: in
+// long double (80-bit x87, deterministic; +, -, *, / only): bisection on [1, 2] then Newton.
+RootEntry tableEntry(long double a, int k) {
+  auto pw = [k](long double y) {
+    long double p = 1.0L;
+    for (int i = 0; i < k; ++i) p *= y;
+    return p;
+  };
+  long double lo = 1.0L, hi = 2.0L;
+  for (int it = 0; it < 24; ++it) {
+    const long double mid = 0.5L * (lo + hi);
+    (pw(mid) < a ? lo : hi) = mid;
+  }
+  long double y = 0.5L * (lo + hi);
+  for (int it = 0; it < 4; ++it) {
+    const long double p = pw(y);
+    y -= (p - a) / (k * p / y);
+  }
+  // round to 26 significant bits: y in [1, 2), so to a multiple of 2^-25
+  const long double v = static_cast<long double>(static_cast<std::int64_t>(y * 0x1p25L + 0.5L)) * 0x1p-25L;
+  return {static_cast<double>(v), static_cast<double>(a / pw(v) - 1.0L)};
+}
+
+void buildRoot(IntRootK* R, int k) {
+  R->k = k;
+  R->magic = ((std::uint64_t(1) << 32) + k - 1) / k;
+  const long double a = 1.0L / k;
+  long double c = 1.0L;
+  for (int n = 1; n <= 7; ++n) {
+    c *= (a - (n - 1)) / n;
+    R->b[n - 1] = static_cast<double>(c);
+  }
+  for (int j = 0; j < kCells; ++j) R->cell[j] = tableEntry(kCell.c[j], k);
+  long double two_r = 1.0L;
+  for (int r = 0; r < k; ++r, two_r *= 2.0L) R->p2[r] = tableEntry(two_r, k);
+}
+
+// the table of one k is built on first use (thread-safe: a flag checked without the lock)
+struct RootTables {
+  IntRootK t[kMaxRoot + 1];
+  std::atomic<bool> ready[kMaxRoot + 1];
+  std::mutex build;
+};
+RootTables g_root_tables;  // constant-initialized (zeros, constexpr mutex): no init order issue
+RootTables& rootTables() { return g_root_tables; }
+
+[[noreturn]] __attribute__((noinline)) void badRoot(int k) {
+  throw std::invalid_argument("intRoot: k = " + std::to_string(k) + " is outside [1, 64]");
+}
+
+__attribute__((noinline)) void buildRootOnce(int k) {
+  RootTables& t = rootTables();
+  std::lock_guard<std::mutex> lock(t.build);
+  if (!t.ready[k].load(std::memory_order_relaxed)) {
+    buildRoot(&t.t[k], k);
+    t.ready[k].store(true, std::memory_order_release);
+  }
+}
+
+// w^(1/k) for w = (1 + mant 2^-52) 2^E, E >= -1086, k >= 2 (the result is then normal)
+inline double rootCore(std::uint64_t mant, int E, const IntRootK& R) {
+  const auto n = static_cast<std::uint32_t>(E + kDivBias * R.k);
+  const auto qb = static_cast<std::uint32_t>((std::uint64_t(n) * R.magic) >> 32);
+  const int r = static_cast<int>(n - qb * static_cast<std::uint32_t>(R.k));  // E = k q + r
+  const int q = static_cast<int>(qb) - kDivBias;
+  const double m = fromBits(mant | 0x3FF0000000000000ull);  // [1, 2)
+  const int j = static_cast<int>(mant >> kCellShift);
+  const double g = (m - kCell.c[j]) * kCell.inv[j];  // m = c_j (1 + g); m - c_j is exact
+  const RootEntry& P = R.p2[r];
+  const RootEntry& C = R.cell[j];
+  const double a = P.rho + C.rho + P.rho * C.rho;  // (1 + rho_r)(1 + rho_j) - 1
+  const double G = (g + a) + g * a;                // (1 + g)(1 + a) - 1
+  const double G2 = G * G, G4 = G2 * G2;
+  const double S = G * (((R.b[0] + G * R.b[1]) + G2 * (R.b[2] + G * R.b[3])) +
+                        G4 * ((R.b[4] + G * R.b[5]) + G2 * R.b[6]));
+  const double T = P.v * C.v;  // exact: 26 + 26 significant bits
+  return (T + T * S) * fromBits(static_cast<std::uint64_t>(q + 1023) << 52);
+}
+
+// zero, subnormal, infinite, negative or NaN w
+double rootSpecial(double w, const IntRootK& R) {
+  if (std::isnan(w) || w < 0.0) return std::numeric_limits<double>::quiet_NaN();
+  if (w == 0.0 || R.k == 1 || std::isinf(w)) return w;
+  const std::uint64_t b = toBits(w * 0x1p64);  // subnormal: exact scaling to a normal number
+  return rootCore(b & kMantMask, static_cast<int>(b >> 52) - 1023 - 64, R);
+}
+
+}  // namespace
+
+inline double intRootFast(double w, const IntRootK& R) {
+  const std::uint64_t b = toBits(w);
+  if (b - 0x0010000000000000ull < 0x7FE0000000000000ull)  // positive and normal
+    return rootCore(b & kMantMask, static_cast<int>(b >> 52) - 1023, R);
+  return rootSpecial(w, R);
+}
+
+// k = 1 and the correctly rounded sqrt first. sqrt(sqrt(w)) for k = 4 would be faster (bench_step
+// BM_SqrtSqrt against BM_Root/k:4) but is off by up to 0.83 ulp against 0.50 for the table path.
+inline double intRootDispatch(double w, const IntRootK& R) {
+  switch (R.k) {
+    case 1: return w;
+    case 2: return std::sqrt(w);
+    default: return intRootFast(w, R);
+  }
+}
+
+const IntRootK* intRootK(int k) {
+  if (k < 1 || k > kMaxRoot) badRoot(k);
+  RootTables& t = rootTables();
+  if (!t.ready[k].load(std::memory_order_acquire)) buildRootOnce(k);
+  return &t.t[k];
+}
+
+double intRootTablePath(double w, int k) {
+  const IntRootK& R = *intRootK(k);
+  return k == 1 ? w : intRootFast(w, R);
+}
+
+}  // namespace detail
+
+double intRoot(double w, int k) { return detail::intRootDispatch(w, *detail::intRootK(k)); }
+
+namespace {
+
+// w^(1/k): the integer path when R is set, pow() for non-integer exponents
+inline double root(double w, const detail::IntRootK* R, double k) {
+  return R ? detail::intRootDispatch(w, *R) : std::pow(w, 1.0 / k);
 }
 
 }  // namespace
@@ -57,6 +247,10 @@ Superquadric::Superquadric(const Vec3& half, const Vec3& exponents)
     int_exp_[i] = (r == exp_[i] && r <= 64.0) ? static_cast<int>(r) : 0;
   }
   equal_exp_ = exp_[0] == exp_[1] && exp_[1] == exp_[2];
+  if (equal_exp_ && int_exp_[0]) {
+    root_em1_ = detail::intRootK(int_exp_[0] - 1);
+    root_e_ = detail::intRootK(int_exp_[0]);
+  }
 }
 
 void Superquadric::powers(int i, double t, double* pm2, double* pm1, double* p) const {
@@ -100,14 +294,19 @@ Vec3 Superquadric::support(const Vec3& d) const {
     const double e = exp_[0];
     double s = 0.0;
     for (int i = 0; i < 3; ++i) {
-      t[i] = w[i] > 0.0 ? root(w[i], e - 1.0) : 0.0;
+      t[i] = w[i] > 0.0 ? root(w[i], root_em1_, e - 1.0) : 0.0;
       s += w[i] * t[i];
     }
-    t /= root(s, e);
+    t /= root(s, root_e_, e);
   } else {
     // KKT: t_i = (w_i / (lambda e_i))^(1/(e_i-1)); find s = ln lambda with
     // g(s) = sum_i exp(beta_i (ln(w_i/e_i) - s)) - 1 = 0, beta_i = e_i/(e_i-1).
     // g is convex and decreasing, so Newton from a point with g >= 0 converges monotonically.
+    // No closed form in general, even for integer exponents: with L the lcm of the e_i - 1
+    // and u = lambda^(-1/L), g = 0 is the polynomial equation sum_i A_i u^(L beta_i) = 1 of
+    // degree L max beta_i, e.g. A u^18 + B u^10 = 1 for (2, 10, 10), not solvable in radicals
+    // in general; only when it reduces to degree <= 4 (e.g. (2, 4, 4): a cubic in u^2) is
+    // there one, and that needs cbrt and sqrt again. So this path keeps log/exp.
     double lw[3], beta[3];
     double s = -1e300;
     for (int i = 0; i < 3; ++i) {

@@ -1,13 +1,50 @@
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cfloat>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <random>
+#include <vector>
 
 #include "domino_sim/core/superquadric.h"
 #include "sim_test_context.h"
 
 using namespace domino_sim::core;
 using domino_sim::test::rotY;
+
+// Counting interposers of libm's pow, cbrt, exp and log: the core is a shared library, so its
+// calls resolve to these definitions of the executable, which forward to libm's.
+namespace {
+std::atomic<long> g_pow_calls{0}, g_cbrt_calls{0}, g_exp_calls{0}, g_log_calls{0};
+template <class F>
+F libm(const char* name) {
+  return reinterpret_cast<F>(dlsym(RTLD_NEXT, name));
+}
+}  // namespace
+extern "C" double pow(double x, double y) noexcept {
+  static const auto f = libm<double (*)(double, double)>("pow");
+  ++g_pow_calls;
+  return f(x, y);
+}
+extern "C" double cbrt(double x) noexcept {
+  static const auto f = libm<double (*)(double)>("cbrt");
+  ++g_cbrt_calls;
+  return f(x);
+}
+extern "C" double exp(double x) noexcept {
+  static const auto f = libm<double (*)(double)>("exp");
+  ++g_exp_calls;
+  return f(x);
+}
+extern "C" double log(double x) noexcept {
+  static const auto f = libm<double (*)(double)>("log");
+  ++g_log_calls;
+  return f(x);
+}
 
 namespace {
 
@@ -210,4 +247,188 @@ TEST(Superquadric, RejectsBadShapes) {
   EXPECT_THROW(Superquadric(Vec3(0.01, 0.01, 0.0), Vec3::Constant(2)), std::invalid_argument);
   EXPECT_THROW(Superquadric(Vec3::Constant(0.01), Vec3(2, 1.9, 2)), std::invalid_argument);
   EXPECT_THROW(Superquadric(Vec3::Constant(0.01), Vec3(2, NAN, 2)), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+// intRoot: w^(1/k) for integer k without libm
+
+namespace {
+
+double asDouble(std::uint64_t b) {
+  double v;
+  std::memcpy(&v, &b, sizeof v);
+  return v;
+}
+
+// w^(1/k) in long double (64-bit significand): powl, then two Newton steps in long double,
+// good to ~k 2^-64 relative, i.e. ~0.002 ulp of a double at k = 64
+long double refRoot(double w, int k) {
+  long double y = powl(static_cast<long double>(w), 1.0L / k);
+  for (int it = 0; it < 2; ++it) {
+    long double p = 1.0L;
+    for (int i = 0; i < k - 1; ++i) p *= y;
+    y -= (p * y - static_cast<long double>(w)) / (k * p);
+  }
+  return y;
+}
+
+// the error of y against the reference, in ulps of the correctly rounded result
+double ulpError(double y, long double ref) {
+  const double cr = static_cast<double>(ref);
+  const double ulp = std::nextafter(cr, INFINITY) - cr;
+  return static_cast<double>((static_cast<long double>(y) - ref) / ulp);
+}
+
+// positive finite doubles with uniformly random bits: every binade, subnormals included
+double randomPositive(std::mt19937_64& rng) {
+  for (;;) {
+    const std::uint64_t b = rng() & 0x7FFFFFFFFFFFFFFFull;
+    if ((b >> 52) != 0x7FF && b != 0) return asDouble(b);
+  }
+}
+
+}  // namespace
+
+TEST(IntRoot, FaithfulForEveryKOverEveryBinade) {
+  // 20,000 random w per k over all binades (subnormals included) plus 5,000 in [1e-8, 1) (the
+  // support points' range): the error is the final rounding plus ~0.01 ulp by design, so
+  // every result is within 1 ulp of the correctly rounded one and faithful (< 1 ulp from the
+  // exact root); the bound 0.52 ulp leaves room for the reference's own error (~0.002 ulp).
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> lg(-8.0, 0.0);
+  double worst_all = 0.0;
+  for (int k = 1; k <= 64; ++k) {
+    double worst = 0.0, worst_w = 0.0;
+    long rounded = 0, n = 0;
+    for (int i = 0; i < 25000; ++i) {
+      const double w = i < 20000 ? randomPositive(rng) : std::pow(10.0, lg(rng)) * (1.0 + 1e-3 * (i % 7));
+      const long double ref = refRoot(w, k);
+      const double cr = static_cast<double>(ref);
+      for (const double y : {intRoot(w, k), detail::intRootTablePath(w, k)}) {
+        const double e = std::abs(ulpError(y, ref));
+        if (e > worst) worst = e, worst_w = w;
+        rounded += y == cr;
+        ++n;
+        ASSERT_TRUE(y == cr || y == std::nextafter(cr, 0.0) || y == std::nextafter(cr, INFINITY))
+            << "k = " << k << ", w = " << w << ": " << y << " is more than 1 ulp from " << cr;
+      }
+    }
+    std::printf("k = %2d: max error %.4f ulp (w = %.17g), correctly rounded %.2f%%\n", k, worst,
+                worst_w, 100.0 * rounded / n);
+    EXPECT_LT(worst, 0.52) << "k = " << k << ", w = " << worst_w;
+    worst_all = std::max(worst_all, worst);
+  }
+  std::printf("largest error over k = 1..64: %.4f ulp\n", worst_all);
+}
+
+TEST(IntRoot, ExactRootsAreExact) {
+  for (int k = 1; k <= 64; ++k) {
+    // powers of two, every q for which 2^(k q) is a double (subnormals too)
+    for (int q = -1074 / k; q * k <= 1023; ++q) {
+      const double w = std::ldexp(1.0, q * k), y = std::ldexp(1.0, q);
+      ASSERT_EQ(intRoot(w, k), y) << "k = " << k << ", q = " << q;
+      ASSERT_EQ(detail::intRootTablePath(w, k), y) << "k = " << k << ", q = " << q;
+    }
+    // i^k exact in a double (i^k < 2^53), times powers of two
+    for (int i = 3; i < 200; i += 2) {
+      double w = 1.0;
+      bool exact = true;
+      for (int n = 0; n < k && exact; ++n) exact = (w *= i) < 0x1p53;
+      if (!exact) break;
+      for (int q : {-300 / k, 0, 300 / k}) {
+        ASSERT_EQ(intRoot(std::ldexp(w, q * k), k), std::ldexp(double(i), q)) << "k = " << k << ", i = " << i;
+      }
+    }
+  }
+}
+
+TEST(IntRoot, SpecialValues) {
+  const double inf = INFINITY, nan = NAN, tiny = asDouble(1);  // 2^-1074
+  for (int k = 1; k <= 64; ++k) {
+    for (auto f : {&intRoot, &detail::intRootTablePath}) {
+      EXPECT_EQ(f(0.0, k), 0.0);
+      EXPECT_TRUE(std::signbit(f(-0.0, k)) && f(-0.0, k) == 0.0) << "k = " << k;
+      EXPECT_EQ(f(inf, k), inf);
+      EXPECT_TRUE(std::isnan(f(nan, k)));
+      for (double neg : {-1.0, -inf, -tiny}) {  // k = 1 is the identity, also for w < 0
+        if (k == 1) EXPECT_EQ(f(neg, k), neg);
+        else EXPECT_TRUE(std::isnan(f(neg, k))) << "k = " << k << ", w = " << neg;
+      }
+      // the extremes and the binade edges, against the reference
+      for (double w : {tiny, 3 * tiny, DBL_MIN, std::nextafter(DBL_MIN, 0.0), DBL_MAX, 1.0,
+                       std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0), 2.0, std::nextafter(2.0, 0.0)}) {
+        const long double ref = refRoot(w, k);
+        EXPECT_LT(std::abs(ulpError(f(w, k), ref)), 0.52) << "k = " << k << ", w = " << w;
+      }
+    }
+  }
+  EXPECT_THROW(intRoot(2.0, 0), std::invalid_argument);
+  EXPECT_THROW(intRoot(2.0, 65), std::invalid_argument);
+}
+
+TEST(IntRoot, CellAndExponentBoundaries) {
+  // both sides of every mantissa cell edge (top 6 bits) and of every residue r of E mod k
+  for (int k : {3, 5, 6, 7, 9, 19, 20, 64}) {
+    for (int E = -40; E <= 40; ++E)
+      for (int j = 0; j <= 64; ++j) {
+        const double edge = std::ldexp(1.0 + j / 64.0, E);
+        for (double w : {std::nextafter(edge, 0.0), edge, std::nextafter(edge, INFINITY)}) {
+          const long double ref = refRoot(w, k);
+          ASSERT_LT(std::abs(ulpError(intRoot(w, k), ref)), 0.52) << "k = " << k << ", w = " << w;
+        }
+      }
+  }
+}
+
+TEST(IntRoot, IntegerExponentsCallNoPowCbrtExpLog) {
+  // support, eval and f of equal integer exponents: no libm call at all (the interposers
+  // above count them); a non-integer exponent calls pow, which shows the counting works
+  std::mt19937_64 rng(8);
+  std::normal_distribution<double> n(0.0, 1.0);
+  auto calls = [] { return g_pow_calls + g_cbrt_calls + g_exp_calls + g_log_calls; };
+  std::vector<Vec3> dirs;  // drawn first: the normal distribution itself calls log
+  for (int k = 0; k < 200; ++k) dirs.emplace_back(n(rng), n(rng), n(rng));
+  for (int e = 2; e <= 20; ++e) {
+    const Superquadric s(kDominoHalf, Vec3::Constant(e));
+    const long before = calls();
+    double sink = 0.0;
+    for (const Vec3& d : dirs) {
+      const Vec3 p = s.support(d);
+      sink += s.f(p) + s.eval(0.5 * p).grad.sum() + s.normal(p).x();
+    }
+    EXPECT_EQ(calls(), before) << "e = " << e << " (" << sink << ")";
+  }
+  const Superquadric s(kDominoHalf, Vec3::Constant(7.3));
+  const long before = g_pow_calls;
+  s.support(Vec3(1, 2, 3));
+  EXPECT_GT(g_pow_calls, before) << "the pow() counter does not count";
+}
+
+TEST(Superquadric, SupportMatchesLongDoubleClosedForm) {
+  // the equal-exponent closed form t_i = w_i^(1/(e-1)) / (sum w_j^(e/(e-1)))^(1/e), in long
+  // double with powl, against support(): a few ulps (roots, sum, division, scale)
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (double e : {2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 13.0, 20.0, 40.0, 64.0, 7.3, 8.5}) {
+    const Superquadric s(kDominoHalf, Vec3::Constant(e));
+    double worst = 0.0;
+    for (int k = 0; k < 2000; ++k) {
+      Vec3 d(n(rng), n(rng), n(rng));
+      if (k % 10 == 0) d[k % 3] = 0.0;  // on a coordinate plane
+      long double w[3], sum = 0.0L;
+      for (int i = 0; i < 3; ++i) {
+        w[i] = std::abs(static_cast<long double>(d[i])) * kDominoHalf[i];
+        sum += powl(w[i], e / (e - 1.0L));
+      }
+      const long double S = powl(sum, 1.0L / e);
+      const Vec3 p = s.support(d);
+      for (int i = 0; i < 3; ++i) {
+        const long double ref = (d[i] < 0 ? -1.0L : 1.0L) * kDominoHalf[i] * powl(w[i], 1.0L / (e - 1.0L)) / S;
+        const double err = static_cast<double>(std::abs(p[i] - ref) / (DBL_EPSILON * kDominoHalf[i]));
+        worst = std::max(worst, err);
+      }
+    }
+    std::printf("e = %4.1f: support point max error %.2f eps times the half length\n", e, worst);
+    EXPECT_LT(worst, 4.0) << "e = " << e;
+  }
 }

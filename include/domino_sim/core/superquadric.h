@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 
 #include "domino_sim/core/config.h"
 
@@ -11,6 +12,26 @@ namespace domino_sim {
 namespace core {
 
 using Vec3 = Eigen::Vector3d;
+
+namespace detail {
+/// The constants of w^(1/k) for one integer k (tables built once, see intRoot).
+struct IntRootK;
+/// The constants for k in [1, 64] (static storage, built on first use); throws otherwise.
+const IntRootK* intRootK(int k);
+/// The table path of intRoot for every k, also k = 2 (for tests and benchmarks).
+double intRootTablePath(double w, int k);
+}  // namespace detail
+
+/// w^(1/k) for an integer k in [1, 64] without pow(), cbrt(), exp(), log(), frexp() or ldexp():
+/// IEEE +, -, *, /, sqrt and bit manipulation only, so the result depends on nothing but the
+/// arithmetic (no libm). k = 1: w; k = 2: sqrt(w) (correctly rounded); otherwise w = m 2^E is
+/// split as E = k q + r (0 <= r < k) and 2^(r/k) m^(1/k) is the product T of two 26-bit table
+/// values (exact) times (1 + G)^(1/k) for a small G known exactly from the tables' k-th-power
+/// residuals, by its binomial series (details in superquadric.cpp); then the scale 2^q.
+/// Error: the final rounding plus about 0.01 ulp (faithful; measured in test_superquadric,
+/// IntRoot.*). The tables of one k (2 kB) are built on its first use (~0.1 ms), in long double.
+/// w = +-0 gives w, +inf gives +inf, subnormals are handled exactly, w < 0 and NaN give NaN.
+double intRoot(double w, int k);
 
 /// f, gradient and the diagonal of the (diagonal) Hessian at one body-frame point.
 struct ShapeEval {
@@ -37,7 +58,8 @@ class Superquadric {
   /// Outward unit surface normal direction at y (the normalized gradient).
   Vec3 normal(const Vec3& y) const;
   /// Support point: the surface point maximizing d . y, for any nonzero d (closed
-  /// form for equal exponents, a 1-D monotone root solve otherwise).
+  /// form for equal exponents: pow()-free and cbrt()-free for integer ones, see intRoot;
+  /// a 1-D monotone root solve otherwise).
   Vec3 support(const Vec3& d) const;
   /// Radius of a sphere about the centre that contains the shape (m).
   double boundingRadius() const { return half_.norm(); }
@@ -56,6 +78,9 @@ class Superquadric {
   Vec3 inv_half_;
   std::array<int, 3> int_exp_;  ///< integer exponent, or 0 when not an integer
   bool equal_exp_;
+  /// equal integer exponents e: the constants of the (e-1)-th and e-th roots of support()
+  const detail::IntRootK* root_em1_ = nullptr;
+  const detail::IntRootK* root_e_ = nullptr;
 };
 
 /// Mass properties about the centre of mass, in body axes (principal).
