@@ -10,6 +10,7 @@
 
 #include "domino_sim/core/contact.h"
 #include "domino_sim/core/params.h"
+#include "domino_sim/core/superquadric.h"
 #include "domino_sim/core/world.h"
 
 using namespace domino_sim::core;
@@ -175,6 +176,99 @@ void BM_Support(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Support)->Apply(kernelExponents);
+
+// ---------------------------------------------------------------------------------------------
+// k-th roots: intRoot against std::pow(w, 1/k), cbrt and the sqrt/cbrt forms the support point
+// used before. Inputs: 4096 w log-uniform in [1e-8, 1) with random mantissas (the support
+// points' w = |d_i| a_i and their weighted sums lie there). "Throughput": independent calls,
+// one per iteration; "Latency": each call's argument depends on the previous result (through
+// w + 1e-300 y, which does not change w), so the time is the dependency chain.
+
+const std::vector<double>& rootInputs() {
+  static const std::vector<double> w = [] {
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> lg(-8.0, 0.0), mant(1.0, 2.0);
+    std::vector<double> v(4096);
+    for (double& x : v) x = std::exp2(std::floor(lg(rng) * 3.3219280948873622)) * mant(rng);
+    return v;
+  }();
+  return w;
+}
+
+template <class F>
+void rootThroughput(benchmark::State& state, F f) {
+  const std::vector<double>& w = rootInputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(f(w[i]));
+    i = (i + 1) & 4095;
+  }
+}
+
+template <class F>
+void rootLatency(benchmark::State& state, F f) {
+  const std::vector<double>& w = rootInputs();
+  std::size_t i = 0;
+  double y = 0.0;
+  for (auto _ : state) {
+    y = f(w[i] + 1e-300 * y);
+    i = (i + 1) & 4095;
+  }
+  benchmark::DoNotOptimize(y);
+}
+
+void rootArgs(benchmark::internal::Benchmark* b) {
+  for (int k : {2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 16, 19, 20, 32, 64}) b->Arg(k);
+  b->ArgName("k");
+}
+
+void BM_Root(benchmark::State& state) {
+  const int k = static_cast<int>(state.range(0));
+  rootThroughput(state, [k](double w) { return intRoot(w, k); });
+}
+BENCHMARK(BM_Root)->Apply(rootArgs);
+
+void BM_RootTablePath(benchmark::State& state) {  // the table path also for k = 2
+  const int k = static_cast<int>(state.range(0));
+  rootThroughput(state, [k](double w) { return detail::intRootTablePath(w, k); });
+}
+BENCHMARK(BM_RootTablePath)->Arg(2)->Arg(6)->Arg(7)->ArgName("k");
+
+void BM_PowRoot(benchmark::State& state) {
+  const double inv_k = 1.0 / static_cast<double>(state.range(0));
+  rootThroughput(state, [inv_k](double w) { return std::pow(w, inv_k); });
+}
+BENCHMARK(BM_PowRoot)->Apply(rootArgs);
+
+void BM_Cbrt(benchmark::State& state) { rootThroughput(state, [](double w) { return std::cbrt(w); }); }
+BENCHMARK(BM_Cbrt);
+void BM_SqrtCbrt(benchmark::State& state) {  // the old 6th root
+  rootThroughput(state, [](double w) { return std::sqrt(std::cbrt(w)); });
+}
+BENCHMARK(BM_SqrtCbrt);
+void BM_Sqrt(benchmark::State& state) { rootThroughput(state, [](double w) { return std::sqrt(w); }); }
+BENCHMARK(BM_Sqrt);
+void BM_SqrtSqrt(benchmark::State& state) {  // the old 4th root
+  rootThroughput(state, [](double w) { return std::sqrt(std::sqrt(w)); });
+}
+BENCHMARK(BM_SqrtSqrt);
+
+void BM_RootLatency(benchmark::State& state) {
+  const int k = static_cast<int>(state.range(0));
+  rootLatency(state, [k](double w) { return intRoot(w, k); });
+}
+BENCHMARK(BM_RootLatency)->Arg(3)->Arg(4)->Arg(6)->Arg(7)->Arg(20)->ArgName("k");
+void BM_PowRootLatency(benchmark::State& state) {
+  const double inv_k = 1.0 / static_cast<double>(state.range(0));
+  rootLatency(state, [inv_k](double w) { return std::pow(w, inv_k); });
+}
+BENCHMARK(BM_PowRootLatency)->Arg(3)->Arg(4)->Arg(6)->Arg(7)->Arg(20)->ArgName("k");
+void BM_CbrtLatency(benchmark::State& state) { rootLatency(state, [](double w) { return std::cbrt(w); }); }
+BENCHMARK(BM_CbrtLatency);
+void BM_SqrtSqrtLatency(benchmark::State& state) {
+  rootLatency(state, [](double w) { return std::sqrt(std::sqrt(w)); });
+}
+BENCHMARK(BM_SqrtSqrtLatency);
 
 }  // namespace
 
