@@ -1,15 +1,19 @@
-// The paper row, bit for bit, against the trajectories recorded from the pair-window
-// version of the core (commit f9cb4bc, candidate pairs (i, i+1) and (i, i+2) only).
+// The paper row, bit for bit, against recorded trajectories (test/data/golden_pair_window.txt).
 //
 // Every state (position, orientation, velocity, angular velocity of every domino) is hashed
 // every 0.1 s over the whole wave (1.5 s), and so are the whole contact event stream and the
-// wave measurements. The broad phase finds more candidate pairs than the pair window did, but
-// on the paper row no extra pair ever touches, so the physics must not change by one bit.
+// wave measurements. The hashes were first recorded from the pair-window version of the core
+// (commit f9cb4bc, candidate pairs (i, i+1) and (i, i+2) only): the broad phase finds more
+// candidate pairs than the pair window did, but on the paper row no extra pair ever touches, so
+// the physics did not change by one bit. They were re-recorded once, when the support points'
+// roots changed from pow()/cbrt() to intRoot (commit 7c99d9d, branch roots), which changes last
+// bits and, the wave being chaotic, every hash: only after v_inf and the contact-onset times at
+// s = 1.0, 1.8 and 2.6 over seeds 1..32 agreed with the pow() version within the seed scatter
+// (doc/kernels.md). The name of the file and of the test are the original ones.
 //
-// The file test/data/golden_pair_window.txt was written by this same test with
-// DOMINO_SIM_GOLDEN_RECORD=<file> against the pair-window build. It uses only the public
-// World API, so it compiles against both versions. The hashes assume IEEE doubles and
-// Debian 12's g++ and libm with the project's flags (-O3, no -march=native): a different
+// The file was written by this same test with DOMINO_SIM_GOLDEN_RECORD=<file>. It uses only
+// the public World API, so it compiles against every version. The hashes assume IEEE doubles
+// and Debian 12's g++ and libm with the project's flags (-O3, no -march=native): a different
 // compiler or libm may legitimately change last bits, and the test then says so.
 #include <gtest/gtest.h>
 
@@ -163,7 +167,7 @@ TEST(Golden, PaperRowBitIdenticalToThePairWindowVersion) {
       ASSERT_NE(it, golden.end()) << "no golden value for '" << name << " " << key << "'";
       if (it->second != value) ++mismatches;
       EXPECT_EQ(it->second, value)
-          << name << " " << key << ": the trajectory differs from the pair-window version "
+          << name << " " << key << ": the trajectory differs from the recorded one "
           << "(if the compiler, libm or flags changed, re-record with DOMINO_SIM_GOLDEN_RECORD)";
       if (mismatches > 2) break;  // the first differences say where; the rest is noise
     }
