@@ -7,10 +7,13 @@
 //
 // History: from the pipeline's landing until 2026-12-16 the row was bit-identical to the
 // pair-window version of the core (commit f9cb4bc, candidate pairs (i, i+1) and (i, i+2) only,
-// the file golden_pair_window.txt). The batched pair solver (pairContactBatch, pair_batch)
-// sums in its own order, so test/data/golden_paper_row.txt was recorded anew from it, after
-// checking that the physics had not changed: v_inf over seeds 1-8 at s = 1.0, 1.8, 2.6 with
-// and without batching agree within the seed scatter (BENCHMARKS.md, "Batched pair solves").
+// the file golden_pair_window.txt). On 2026-12-16 two intended numerical changes came in: the
+// batched pair solver (pairContactBatch, pair_batch), which sums in its own order, and the
+// support points' roots from pow()/cbrt() to intRoot. Each changes last bits and, the wave
+// being chaotic, every hash; test/data/golden_paper_row.txt was recorded anew after checking
+// that the physics had not changed: v_inf (and for intRoot the contact-onset times) at s = 1.0,
+// 1.8, 2.6 over seeds agree with the earlier version within the seed scatter (BENCHMARKS.md,
+// "Batched pair solves"; doc/kernels.md).
 // Re-record (DOMINO_SIM_GOLDEN_RECORD=<file>) only for an intended change of the numerics,
 // with such a check. The hashes assume IEEE doubles and Debian 12's g++ and libm with the
 // project's flags (-O3, no -march=native): a different compiler or libm may legitimately
