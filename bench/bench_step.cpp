@@ -57,6 +57,19 @@ BENCHMARK(BM_PaperSceneStep)
     ->ArgNames({"sleep", "integrator"})
     ->Unit(benchmark::kMicrosecond);
 
+// The same, sleeping on, AB3, with the pair solves batched (the default) and one by one.
+void BM_PaperSceneStepBatch(benchmark::State& state) {
+  SimConfig cfg = paperConfig();
+  cfg.solver.pair_batch = state.range(0) != 0;
+  cfg.solver.integrator = static_cast<IntegratorType>(state.range(1));
+  stepThroughWaves(state, cfg, cfg.run.t_end);
+}
+BENCHMARK(BM_PaperSceneStepBatch)
+    ->ArgsProduct({{0, 1}, {static_cast<int>(IntegratorType::kAB3),
+                            static_cast<int>(IntegratorType::kVerlet)}})
+    ->ArgNames({"batch", "integrator"})
+    ->Unit(benchmark::kMicrosecond);
+
 // One step of a row of N dominoes (s = 1.8, [7 7 7]), averaged over the first second, in
 // which the wave runs through ~45 dominoes whatever N is: a step costs what its awake
 // bodies cost, so the time per step should not grow with N (building the world is not
@@ -129,6 +142,37 @@ void BM_PairContactWarm(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PairContactWarm)->Apply(kernelExponents);
+
+// n pairs of the same touching pose (each its own warm start, its own small motion) solved
+// together by pairContactBatch with instruction set isa (0 auto, 1 baseline SSE2, 2 AVX2,
+// 3 AVX-512; an unsupported one falls back to the baseline), or (isa -1) one by one with
+// pairContact: the time per pair is the reported time / n. [7 7 7].
+void BM_PairContactBatch(benchmark::State& state) {
+  const Superquadric s(Vec3(0.00385, 0.01095, 0.0216), Vec3(7, 7, 7));
+  Pose a, b;
+  touchingPair(s, &a, &b);
+  const int n = static_cast<int>(state.range(0));
+  const int isa = static_cast<int>(state.range(1));
+  std::vector<MidwayHistory> hist(n);
+  std::vector<PairJob> jobs(n);
+  double phase = 0.0;
+  for (auto _ : state) {
+    phase += 1e-3;
+    for (int k = 0; k < n; ++k) {
+      Pose bb = b;
+      bb.pos.x() += 1e-5 * std::sin(phase + k);
+      jobs[k] = PairJob{&s, a, &s, bb, &hist[k], {}, {}};
+    }
+    if (isa < 0) {
+      for (PairJob& j : jobs) j.geom = pairContact(s, j.pa, s, j.pb, *j.hist, &j.info);
+    } else {
+      pairContactBatch(jobs.data(), n, PairSolverOptions(), static_cast<PairBatchIsa>(isa));
+    }
+    benchmark::DoNotOptimize(jobs[0].geom.depth);
+  }
+  state.counters["pairs"] = n;
+}
+BENCHMARK(BM_PairContactBatch)->ArgsProduct({{1, 4, 8}, {-1, 1, 2, 3}})->ArgNames({"n", "isa"});
 
 // A new pair, the same pose: continuation from ellipsoids (no history).
 void BM_PairContactCold(benchmark::State& state) {
