@@ -44,11 +44,17 @@ void stepThroughWaves(benchmark::State& state, const SimConfig& cfg, double t_en
   state.counters["awake"] = world->stats().awake;
 }
 
-void BM_PaperSceneStep(benchmark::State& state) {
+// one step of the paper scene with these settings, averaged over whole waves
+void paperSceneStep(benchmark::State& state, bool sleep, bool pair_batch, std::int64_t integrator) {
   SimConfig cfg = paperConfig();
-  cfg.solver.sleep = state.range(0) != 0;
-  cfg.solver.integrator = static_cast<IntegratorType>(state.range(1));
+  cfg.solver.sleep = sleep;
+  cfg.solver.pair_batch = pair_batch;
+  cfg.solver.integrator = static_cast<IntegratorType>(integrator);
   stepThroughWaves(state, cfg, cfg.run.t_end);
+}
+
+void BM_PaperSceneStep(benchmark::State& state) {
+  paperSceneStep(state, state.range(0) != 0, true, state.range(1));
 }
 BENCHMARK(BM_PaperSceneStep)
     ->ArgsProduct({{0, 1}, {static_cast<int>(IntegratorType::kAB3),
@@ -59,10 +65,7 @@ BENCHMARK(BM_PaperSceneStep)
 
 // The same, sleeping on, AB3, with the pair solves batched (the default) and one by one.
 void BM_PaperSceneStepBatch(benchmark::State& state) {
-  SimConfig cfg = paperConfig();
-  cfg.solver.pair_batch = state.range(0) != 0;
-  cfg.solver.integrator = static_cast<IntegratorType>(state.range(1));
-  stepThroughWaves(state, cfg, cfg.run.t_end);
+  paperSceneStep(state, true, state.range(0) != 0, state.range(1));
 }
 BENCHMARK(BM_PaperSceneStepBatch)
     ->ArgsProduct({{0, 1}, {static_cast<int>(IntegratorType::kAB3),
