@@ -159,9 +159,13 @@ TEST_P(DroppedDomino, LandsWithoutEnergyGainOrBlowUp) {
   EXPECT_LT(r.above, kEnergyTol);
   EXPECT_LT(r.quat, 1e-12);
   EXPECT_EQ(w.stats().fallbacks, 0u);
-  // it landed: came down from 1 m and lies below the height of a standing domino
-  EXPECT_LT(w.state().x[d].z(), c);
+  // it landed: came down from 1 m and lies at rest below the centre height of a standing
+  // domino, or, when the wave has knocked the row over under it, on the fallen row, whose
+  // top is below a standing domino's (2c): its centre then lies below 3c (with the push, tilt
+  // 0.5 rests on the fallen row with its centre at 25.2 mm; 23.8 mm with another seed)
+  EXPECT_LT(w.state().x[d].z(), push ? 3.0 * c : c);
   EXPECT_GT(w.state().x[d].z(), 0.0);
+  EXPECT_LT(w.state().v[d].norm(), 1e-3);
   // the landing knocked the row over (and with the push, the wave reached the end)
   if (push) EXPECT_EQ(w.metrics().front, cfg.scene.count);
   EXPECT_LT(energy(w), r.e0 - 0.5 * w.mass(d).mass * cfg.solver.gravity);  // the fall's 1 m is gone
