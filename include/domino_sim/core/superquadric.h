@@ -29,7 +29,7 @@ double intRootTablePath(double w, int k);
 /// values (exact) times (1 + G)^(1/k) for a small G known exactly from the tables' k-th-power
 /// residuals, by its binomial series (details in superquadric.cpp); then the scale 2^q.
 /// Error: the final rounding plus about 0.01 ulp (faithful; measured in test_superquadric,
-/// IntRoot.*). The tables of one k (2 kB) are built on its first use (~0.1 ms), in long double.
+/// IntRoot.*). The tables of one k (2 kB) are built on its first use (0.1-0.5 ms), in long double.
 /// w = +-0 gives w, +inf gives +inf, subnormals are handled exactly, w < 0 and NaN give NaN.
 double intRoot(double w, int k);
 
