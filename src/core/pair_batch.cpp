@@ -1,17 +1,19 @@
-// The midway Newton solve of up to 8 pairs at once (pair_batch.h). Every operation is
-// written as a loop over the lanes, which the compiler turns into vector instructions: one
-// copy of the kernel per instruction set (baseline x86-64 SSE2, AVX2, AVX-512), chosen at
-// run time, so that the default build stays portable (no -march=native). The file is built
-// with -ffp-contract=off: no copy fuses a multiply and an add, so all three give the same
-// bits (test_pair_batch checks it), and a trajectory does not depend on the machine's CPU.
+// The midway Newton solve of up to 8 pairs at once (pair_batch.h). Each stage is a loop over
+// the lanes whose body is scalar code for one lane (no branch on the lane's data: selects),
+// which the compiler turns into vector instructions: one copy of the kernel per instruction
+// set (baseline x86-64 SSE2, AVX2, AVX-512), chosen at run time, so that the default build
+// stays portable (no -march=native). The file is built with -ffp-contract=off: no copy fuses a
+// multiply and an add, so all copies and widths give the same bits (test_pair_batch checks it),
+// and a trajectory does not depend on the machine's CPU.
 //
 // The algorithm is newton() of contact.cpp, lane by lane: the Schur-complement Newton step
 // with the unrolled Cholesky factor, the step bounds, the backtracking line search and the
-// same stopping rules. Lanes that have stopped are carried along (masked) until all have.
+// same stopping rules; it multiplies by the reciprocals of the factor's diagonal where newton()
+// divides, so the two agree to rounding, not bit for bit. Lanes that have stopped are carried
+// along (masked) until all have.
 #include "pair_batch.h"
 
 #include <cmath>
-#include <cstring>
 
 namespace domino_sim {
 namespace core {
