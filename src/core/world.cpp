@@ -204,17 +204,9 @@ void World::gatherContacts(int body) {
 }
 
 void World::solveTouched(std::size_t from) {
-  if (!m_.cfg.solver.pair_batch) {
-    for (std::size_t n = from; n < touched_.size(); ++n) {
-      const int k = touched_[n];
-      if (predicting_) undo_.pairs.emplace_back(k, pairs_.at(k));
-      const PairLink& l = pairs_.link(k);
-      solvePair(m_, l.a, l.b, st_, bw_, eval_id_, pairs_.at(k), stats_);
-    }
-    return;
-  }
-  // the box tests, then the near pairs' solves together (pairContactBatch), then their
-  // results back into the contacts
+  // the box tests, then the near pairs' solves (together in SIMD lanes with pair_batch, else
+  // one by one: pairs are independent, so the order of the two passes changes nothing), then
+  // their results back into the contacts
   jobs_.clear();
   job_contact_.clear();
   job_shift_.clear();
@@ -231,7 +223,12 @@ void World::solveTouched(std::size_t from) {
     job_shift_.push_back(shift);
   }
   if (jobs_.empty()) return;
-  pairContactBatch(jobs_.data(), static_cast<int>(jobs_.size()), pair_opt_);
+  if (m_.cfg.solver.pair_batch) {
+    pairContactBatch(jobs_.data(), static_cast<int>(jobs_.size()), pair_opt_);
+  } else {
+    for (PairJob& j : jobs_)
+      j.geom = pairContact(*j.A, j.pa, *j.B, j.pb, *j.hist, &j.info, pair_opt_);
+  }
   for (std::size_t n = 0; n < jobs_.size(); ++n)
     finishPairSolve(jobs_[n], job_shift_[n], pairs_.at(job_contact_[n]), stats_);
 }
