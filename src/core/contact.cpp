@@ -15,7 +15,6 @@ namespace {
 
 using Vec4 = Eigen::Vector4d;
 
-
 inline ScaledEval evalScaled(const Superquadric& s, const Pose& p, const Vec3& o, double L,
                              const Vec3& z) {
   const Vec3 y = p.R.transpose() * (o + L * z - p.pos);
@@ -55,7 +54,6 @@ struct Chol3 {
     return Vec3(x0, x1, x2);
   }
 };
-
 
 inline Residual residual(const Superquadric& A, const Pose& pa, const Superquadric& B,
                          const Pose& pb, const Vec3& o, double L, const Vec3& z, double mu) {
@@ -281,11 +279,12 @@ ContactGeom floorContact(const Superquadric& s, const Pose& p) {
 
 namespace {
 
-// The frame of a pair solve and its warm start (pairContact's step 1 before Newton).
+// The frame of a pair solve and its unknowns (pairContact's step 1): z and mu hold the warm
+// start, then the warm Newton solve's result.
 struct PairStart {
   double L;  ///< the smaller shape's smallest half length (m)
   Vec3 o;    ///< the centres' midpoint (m)
-  Vec3 z;    ///< warm start, in units of L about o
+  Vec3 z;    ///< midway point, in units of L about o
   double mu;
   bool warm;  ///< the pair has a history: Newton starts from it
 };
@@ -312,14 +311,16 @@ PairStart startPair(const Superquadric& A, const Pose& pa, const Superquadric& B
   return st;
 }
 
-// The rest of pairContact once the warm Newton solve has run (ok: it converged at (z, mu)
-// with residual r): a cold start when it did not, then the normal, the overlap, the point.
+// The rest of pairContact once the warm Newton solve has run (ok: it converged at (st.z,
+// st.mu) with residual r): a cold start when it did not, then the normal, the overlap, the
+// point.
 ContactGeom finishPair(const Superquadric& A, const Pose& pa, const Superquadric& B,
                        const Pose& pb, MidwayHistory& hist, SolveInfo& si,
-                       const PairSolverOptions& opt, const PairStart& st, bool ok, Vec3 z,
-                       double mu, Residual& r) {
+                       const PairSolverOptions& opt, PairStart st, bool ok, Residual& r) {
   const double L = st.L;
   const Vec3& o = st.o;
+  Vec3& z = st.z;
+  double& mu = st.mu;
   if (!ok) {
     // cold start: ellipsoids from the centres' midpoint, then raise the exponents
     si.cold = true;
@@ -432,15 +433,13 @@ ContactGeom pairContact(const Superquadric& A, const Pose& pa, const Superquadri
   SolveInfo local;
   SolveInfo& si = info ? *info : local;
   si = SolveInfo();
-  const PairStart st = startPair(A, pa, B, pb, hist);
-  Vec3 z = st.z;
-  double mu = st.mu;
+  PairStart st = startPair(A, pa, B, pb, hist);
   bool ok = false;
   Residual r;  // at the solution (set by the Newton solve that converged)
   if (st.warm)
-    ok = newton(A, pa, B, pb, st.o, st.L, z, mu, opt.max_iterations, opt.step_tol,
+    ok = newton(A, pa, B, pb, st.o, st.L, st.z, st.mu, opt.max_iterations, opt.step_tol,
                 opt.residual_tol, &si.iterations, &r);
-  return finishPair(A, pa, B, pb, hist, si, opt, st, ok, z, mu, r);
+  return finishPair(A, pa, B, pb, hist, si, opt, st, ok, r);
 }
 
 void pairContactBatch(PairJob* jobs, int n, const PairSolverOptions& opt, PairBatchIsa isa) {
@@ -453,15 +452,11 @@ void pairContactBatch(PairJob* jobs, int n, const PairSolverOptions& opt, PairBa
     PairJob* J = jobs + base;
     const int nb = std::min(kBlock, n - base);
     PairStart starts[kBlock];
-    Vec3 zs[kBlock];
-    double mus[kBlock];
     bool done[kBlock], ok[kBlock];
     Residual rs[kBlock];
     for (int i = 0; i < nb; ++i) {
       J[i].info = SolveInfo();
       starts[i] = startPair(*J[i].A, J[i].pa, *J[i].B, J[i].pb, *J[i].hist);
-      zs[i] = starts[i].z;
-      mus[i] = starts[i].mu;
       done[i] = false;
       ok[i] = false;
     }
@@ -483,23 +478,22 @@ void pairContactBatch(PairJob* jobs, int n, const PairSolverOptions& opt, PairBa
       lanes.setShapes(*J[i].A, *J[i].B);
       for (int l = 0; l < m; ++l) {
         const int k = idx[l];
-        lanes.setLane(l, *J[k].A, J[k].pa, *J[k].B, J[k].pb, starts[k].o, starts[k].L, zs[k],
-                      mus[k]);
+        lanes.setLane(l, *J[k].A, J[k].pa, *J[k].B, J[k].pb, starts[k].o, starts[k].L,
+                      starts[k].z, starts[k].mu);
       }
       lanes.solve(m, opt.max_iterations, opt.step_tol, opt.residual_tol, isa);
       for (int l = 0; l < m; ++l) {
         const int k = idx[l];
-        ok[k] = lanes.getLane(l, zs[k], mus[k], rs[k], &J[k].info.iterations);
+        ok[k] = lanes.getLane(l, starts[k].z, starts[k].mu, rs[k], &J[k].info.iterations);
       }
     }
     for (int i = 0; i < nb; ++i) {
       PairJob& j = J[i];
       if (!done[i] && starts[i].warm)
-        ok[i] = newton(*j.A, j.pa, *j.B, j.pb, starts[i].o, starts[i].L, zs[i], mus[i],
-                       opt.max_iterations, opt.step_tol, opt.residual_tol, &j.info.iterations,
-                       &rs[i]);
-      j.geom = finishPair(*j.A, j.pa, *j.B, j.pb, *j.hist, j.info, opt, starts[i], ok[i], zs[i],
-                          mus[i], rs[i]);
+        ok[i] = newton(*j.A, j.pa, *j.B, j.pb, starts[i].o, starts[i].L, starts[i].z,
+                       starts[i].mu, opt.max_iterations, opt.step_tol, opt.residual_tol,
+                       &j.info.iterations, &rs[i]);
+      j.geom = finishPair(*j.A, j.pa, *j.B, j.pb, *j.hist, j.info, opt, starts[i], ok[i], rs[i]);
     }
   }
 }

@@ -215,11 +215,10 @@ DS_INLINE void newtonLanes(PairLanes& B, int n, int max_it, double step_tol, dou
       // no decrease possible: converged only if already at the residual floor
       const double floor_ok = std::sqrt(cur.phi[l]) < res_tol ? 1.0 : 0.0;
       take[l] = ag ? 1.0 : 0.0;
-      const double al = ag ? alpha[l] : 0.0;
-      B.z[0][l] = ag ? B.z[0][l] + al * p[0][l] : B.z[0][l];
-      B.z[1][l] = ag ? B.z[1][l] + al * p[1][l] : B.z[1][l];
-      B.z[2][l] = ag ? B.z[2][l] + al * p[2][l] : B.z[2][l];
-      B.mu[l] = ag ? B.mu[l] + al * p[3][l] : B.mu[l];
+      B.z[0][l] = ag ? B.z[0][l] + alpha[l] * p[0][l] : B.z[0][l];
+      B.z[1][l] = ag ? B.z[1][l] + alpha[l] * p[1][l] : B.z[1][l];
+      B.z[2][l] = ag ? B.z[2][l] + alpha[l] * p[2][l] : B.z[2][l];
+      B.mu[l] = ag ? B.mu[l] + alpha[l] * p[3][l] : B.mu[l];
       const bool conv = ((step < step_tol) & (std::sqrt(acc.phi[l]) < res_tol)) | (acc.phi[l] < 1e-30);
       const double ok_got = conv ? 1.0 : ok[l];
       const double ok_a = got ? ok_got : floor_ok;
