@@ -47,9 +47,9 @@ ContactForce contactForce(const PairLaw& law, const Vec3& n, double depth, const
 
   // normal: linear spring-dashpot, Eq. (1); at a contact's first step the dashpot may be
   // weighted for the part of the last step the contact already lasted (OnsetCorrection)
-  double fn = onset && law.onset != OnsetCorrection::kNone
-                  ? law.kn * depth - onsetDashpotWeight(law.onset, depth, out.vn, dt) * law.cn * out.vn
-                  : law.kn * depth - law.cn * out.vn;
+  // (a weight of 1 leaves the product as it is, bit for bit)
+  const double w = onset ? onsetDashpotWeight(law.onset, depth, out.vn, dt) : 1.0;
+  double fn = law.kn * depth - w * law.cn * out.vn;
   if (law.no_attraction && fn < 0.0) fn = 0.0;
 
   // tangential: Eq. (2), capped by mu k_n delta_n
