@@ -22,13 +22,32 @@ constexpr double kV0 = 0.5;     // approach speed (m/s)
 constexpr double kPre = 1e-3;   // free flight before the onset (s), a whole number of steps
 constexpr double kClipE = 0.5804;  // closed form with the clip at eta = 0.194 (test_force.cpp)
 
-// A [7 7 7] domino lying flat (thickness vertical) falls onto the floor at kV0 without
-// gravity; the onset falls at kPre + phase * dt. Returns the restitution v_out / v_in.
-double flatDrop(OnsetCorrection corr, double dt, double phase) {
+// The paper's settings without gravity, at time step dt, with the correction corr.
+SimConfig freeFlight(OnsetCorrection corr, double dt) {
   SimConfig cfg = paperConfig();
   cfg.solver.gravity = 0.0;
   cfg.solver.dt = dt;
   cfg.contact.onset_correction = corr;
+  return cfg;
+}
+
+// Steps w through one collision, to 5 steps after its last contact (AB3 carries the last
+// forces two more steps).
+void runThroughCollision(World& w) {
+  bool touched = false;
+  int after = 0;
+  for (int k = 0; k < 100000 && after < 5; ++k) {
+    EXPECT_TRUE(w.step());
+    if (w.stats().contacts > 0) touched = true;
+    else if (touched) ++after;
+  }
+  EXPECT_TRUE(touched);
+}
+
+// A [7 7 7] domino lying flat (thickness vertical) falls onto the floor at kV0 without
+// gravity; the onset falls at kPre + phase * dt. Returns the restitution v_out / v_in.
+double flatDrop(OnsetCorrection corr, double dt, double phase) {
+  const SimConfig cfg = freeFlight(corr, dt);
   Scene sc;
   sc.shapes.push_back({dominoShape(cfg.domino), dominoMass(cfg.domino)});
   BodyInit b;
@@ -37,23 +56,13 @@ double flatDrop(OnsetCorrection corr, double dt, double phase) {
   b.v = Vec3(0, 0, -kV0);
   sc.bodies = {b};
   World w(cfg, sc);
-  bool touched = false;
-  int after = 0;
-  for (int k = 0; k < 100000 && after < 5; ++k) {
-    EXPECT_TRUE(w.step());
-    if (w.stats().contacts > 0) touched = true;
-    else if (touched) ++after;  // AB3 carries the last forces two more steps
-  }
-  EXPECT_TRUE(touched);
+  runThroughCollision(w);
   return w.state().v[0].z() / kV0;
 }
 
 // two dominoes face to face closing at kV0
 double faceCollision(OnsetCorrection corr, double dt, double phase) {
-  SimConfig cfg = paperConfig();
-  cfg.solver.gravity = 0.0;
-  cfg.solver.dt = dt;
-  cfg.contact.onset_correction = corr;
+  const SimConfig cfg = freeFlight(corr, dt);
   Scene sc;
   sc.floor = false;
   sc.shapes.push_back({dominoShape(cfg.domino), dominoMass(cfg.domino)});
@@ -65,14 +74,7 @@ double faceCollision(OnsetCorrection corr, double dt, double phase) {
   q.v = Vec3(-0.5 * kV0, 0, 0);
   sc.bodies = {p, q};
   World w(cfg, sc);
-  bool touched = false;
-  int after = 0;
-  for (int k = 0; k < 100000 && after < 5; ++k) {
-    EXPECT_TRUE(w.step());
-    if (w.stats().contacts > 0) touched = true;
-    else if (touched) ++after;
-  }
-  EXPECT_TRUE(touched);
+  runThroughCollision(w);
   return (w.state().v[1].x() - w.state().v[0].x()) / kV0;
 }
 
