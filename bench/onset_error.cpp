@@ -284,20 +284,19 @@ Stats stats(const std::vector<double>& v) {
   return s;
 }
 
-IntegratorType integratorOf(const std::string& s) {
-  if (s == "ab3") return IntegratorType::kAB3;
-  if (s == "verlet") return IntegratorType::kVerlet;
-  if (s == "euler") return IntegratorType::kEuler;
-  std::fprintf(stderr, "unknown integrator %s\n", s.c_str());
-  std::exit(2);
+// A name as domino_run's keys take it (the parameter table parses and checks it).
+SimConfig withKey(const char* key, const std::string& value) {
+  SimConfig c;
+  const std::string err = setParamText(c, key, value);
+  if (!err.empty()) {
+    std::fprintf(stderr, "%s\n", err.c_str());
+    std::exit(2);
+  }
+  return c;
 }
-
+IntegratorType integratorOf(const std::string& s) { return withKey("integrator", s).solver.integrator; }
 OnsetCorrection correctionOf(const std::string& s) {
-  if (s == "none") return OnsetCorrection::kNone;
-  if (s == "fraction") return OnsetCorrection::kFraction;
-  if (s == "midpoint") return OnsetCorrection::kMidpoint;
-  std::fprintf(stderr, "unknown correction %s\n", s.c_str());
-  std::exit(2);
+  return withKey("onset_correction", s).contact.onset_correction;
 }
 
 }  // namespace
