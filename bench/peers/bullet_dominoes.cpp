@@ -39,6 +39,8 @@
 #include <string>
 #include <vector>
 
+#include "domino_sim/core/metrics.h"  // the wave speeds, as domino_run computes them
+
 namespace {
 
 struct Options {
@@ -136,25 +138,10 @@ std::string array(const std::vector<double>& v) {
   return s + "]";
 }
 
-std::vector<double> waveSpeeds(const std::vector<double>& t, double pitch) {
-  std::vector<double> v(t.size(), NAN);
-  for (std::size_t k = 1; k + 1 < t.size(); ++k) {
-    const double dt = t[k + 1] - t[k - 1];
-    if (std::isfinite(dt) && dt > 0) v[k] = 2.0 * pitch / dt;
-  }
-  return v;
-}
-double vInf(const std::vector<double>& v, int n) {
-  double sum = 0;
-  int c = 0;
-  for (int i = 15; i <= n - 2; ++i) {
-    if (!std::isfinite(v[i - 1])) return NAN;
-    sum += v[i - 1], ++c;
-  }
-  return c ? sum / c : NAN;
-}
-
 }  // namespace
+
+using domino_sim::core::intrinsicSpeed;
+using domino_sim::core::waveSpeeds;
 
 int main(int argc, char** argv) {
   g_opt = parse(argc, argv);
@@ -264,7 +251,7 @@ int main(int argc, char** argv) {
       num(o.mu_df).c_str(), num(o.restitution).c_str(), num(box.getMargin()).c_str(), num(mass).c_str(),
       num(pitch).c_str(), num(cpu).c_str(), num(wall).c_str(), num(o.tend / cpu).c_str(), ntouch,
       num(1e3 * max_y).c_str(), array(t_touch).c_str(), array(t_interp).c_str(), array(v).c_str(),
-      array(vi).c_str(), num(vInf(v, n)).c_str(), num(vInf(vi, n)).c_str());
+      array(vi).c_str(), num(intrinsicSpeed(v, 15)).c_str(), num(intrinsicSpeed(vi, 15)).c_str());
   for (auto& b : bodies) world.removeRigidBody(b.get());
   world.removeRigidBody(&floor);
   return substeps == steps ? 0 : 1;
