@@ -266,9 +266,12 @@ double surfaceAlongRay(const Superquadric& s, const Pose& p, const Vec3& x, cons
 }
 
 ContactGeom floorContact(const Superquadric& s, const Pose& p) {
-  // lowest point: the support point in direction -z
-  const Vec3 d = -p.R.row(2).transpose();
-  const Vec3 low = p.pos + p.R * s.support(d);
+  // lowest point: the support point in direction -z (R y summed in the order of the lanes of
+  // floorContactBatch, so that the two agree bit for bit)
+  const Vec3 y = s.support(Vec3(-p.R(2, 0), -p.R(2, 1), -p.R(2, 2)));
+  Vec3 low;
+  for (int r = 0; r < 3; ++r)
+    low[r] = p.pos[r] + (p.R(r, 0) * y[0] + p.R(r, 1) * y[1] + p.R(r, 2) * y[2]);
   ContactGeom c;
   c.depth = -low.z();
   c.normal = Vec3::UnitZ();
@@ -311,12 +314,31 @@ PairStart startPair(const Superquadric& A, const Pose& pa, const Superquadric& B
   return st;
 }
 
+// A converged solve's midway point x and mu become the newest warm start.
+inline void pushSolution(MidwayHistory& hist, const Vec3& x, double mu, const Vec3& normal) {
+  hist.x[1] = hist.x[0];
+  hist.mu[1] = hist.mu[0];
+  hist.x[0] = x;
+  hist.mu[0] = mu;
+  hist.count = std::min(hist.count + 1, 2);
+  hist.last_normal = normal;
+}
+
 // The rest of pairContact once the warm Newton solve has run (ok: it converged at (st.z,
 // st.mu) with residual r): a cold start when it did not, then the normal, the overlap, the
 // point.
+// The geometry the lanes of pairContactBatch computed after a converged solve: the midway
+// normal, the overlap and the support points along it, the contact point.
+struct LaneGeom {
+  Vec3 normal;
+  double depth;
+  Vec3 sa, sb, point;
+};
+
 ContactGeom finishPair(const Superquadric& A, const Pose& pa, const Superquadric& B,
                        const Pose& pb, MidwayHistory& hist, SolveInfo& si,
-                       const PairSolverOptions& opt, PairStart st, bool ok, Residual& r) {
+                       const PairSolverOptions& opt, PairStart st, bool ok, Residual& r,
+                       const LaneGeom* lane = nullptr) {
   const double L = st.L;
   const Vec3& o = st.o;
   Vec3& z = st.z;
@@ -326,21 +348,39 @@ ContactGeom finishPair(const Superquadric& A, const Pose& pa, const Superquadric
     si.cold = true;
     z = Vec3::Zero();
     mu = 1.0;
+    // (integer exponents: every stage has integer exponents too, rounded, so that no stage
+    // calls pow(); at most max(e) - 2 stages then, each raising the largest exponent by >= 1)
     const Vec3 ea = A.exponents(), eb = B.exponents();
-    const int K = std::max(1, opt.continuation_stages);
+    const bool integer = A.integerExponents() && B.integerExponents();
+    int K = std::max(1, opt.continuation_stages);
+    if (integer) K = std::max(1, std::min(K, static_cast<int>(std::max(ea.maxCoeff(), eb.maxCoeff())) - 2));
+    auto stage = [integer](const Vec3& e, double t) {
+      Vec3 s = Vec3::Constant(2.0) + t * (e - Vec3::Constant(2.0));
+      return integer ? Vec3(s.array().round()) : s;
+    };
     ok = true;
     for (int k = 0; k <= K && ok; ++k) {
       const double t = static_cast<double>(k) / K;
       const bool last = k == K;
-      const Superquadric As = last ? A : Superquadric(A.half(), Vec3::Constant(2.0) + t * (ea - Vec3::Constant(2.0)));
-      const Superquadric Bs = last ? B : Superquadric(B.half(), Vec3::Constant(2.0) + t * (eb - Vec3::Constant(2.0)));
+      const Superquadric As = last ? A : Superquadric(A.half(), stage(ea, t));
+      const Superquadric Bs = last ? B : Superquadric(B.half(), stage(eb, t));
       ok = newton(As, pa, Bs, pb, o, L, z, mu, opt.max_iterations, last ? opt.step_tol : 1e-8,
                   last ? opt.residual_tol : 1e-6, &si.iterations, last ? &r : nullptr);
     }
   }
 
   ContactGeom c;
-  if (ok) {
+  Vec3 sa, sb;
+  if (lane) {
+    // (a converged lane: its normal, overlap, support points, and below its point unless a
+    // refinement replaces the normal)
+    c.normal = lane->normal;
+    c.depth = lane->depth;
+    sa = lane->sa;
+    sb = lane->sb;
+    si.converged = true;
+    si.lanes = true;
+  } else if (ok) {
     // r: the residual at the solution, from the last Newton solve
     const Vec3 na = r.a.g.normalized(), nb = r.b.g.normalized();
     c.normal = (na - nb).normalized();
@@ -351,8 +391,7 @@ ContactGeom finishPair(const Superquadric& A, const Pose& pa, const Superquadric
     si.fallback = true;
     c.normal = hist.count > 0 ? hist.last_normal : (pb.pos - pa.pos).normalized();
   }
-  Vec3 sa, sb;
-  c.depth = overlapAlong(A, pa, B, pb, c.normal, &sa, &sb);
+  if (!lane) c.depth = overlapAlong(A, pa, B, pb, c.normal, &sa, &sb);
   if (opt.refine_iterations > 0 && (c.depth > 0.0 || !ok)) {
     // descend from the midway normal to the nearest local minimum of the overlap along u
     // (overlapping pairs only: apart, the overlap only lowers, and a gap enters no force)
@@ -395,7 +434,10 @@ ContactGeom finishPair(const Superquadric& A, const Pose& pa, const Superquadric
     // where it leaves B (towards A) to where it leaves A (towards B)
     c.depth = surfaceAlongRay(A, pa, x, c.normal) + surfaceAlongRay(B, pb, x, -c.normal);
   }
-  if (ok && x.allFinite()) {
+  if (lane && !si.refined) {
+    c.point = lane->point;
+    pushSolution(hist, x, mu, c.normal);
+  } else if (ok && x.allFinite()) {
     // contact point. A force applied on the line through s_A(u) and s_B(-u) is the gradient
     // of k delta^2 / 2 (conservative), and an edge's support point is well defined across
     // the edge; but along a straight edge or over a flat face the support point jumps with
@@ -412,12 +454,7 @@ ContactGeom finishPair(const Superquadric& A, const Pose& pa, const Superquadric
     const Vec3 base = chol.factor(W) ? chol.solve(Wa * sa + Wb * sb + w0 * x) : x;
     const double plane = 0.5 * c.normal.dot(sa + sb);
     c.point = base + c.normal * (plane - c.normal.dot(base));
-    hist.x[1] = hist.x[0];
-    hist.mu[1] = hist.mu[0];
-    hist.x[0] = x;
-    hist.mu[0] = mu;
-    hist.count = std::min(hist.count + 1, 2);
-    hist.last_normal = c.normal;
+    pushSolution(hist, x, mu, c.normal);
   } else {
     c.point = 0.5 * (sa + sb);
     hist.count = 0;
@@ -452,13 +489,15 @@ void pairContactBatch(PairJob* jobs, int n, const PairSolverOptions& opt, PairBa
     PairJob* J = jobs + base;
     const int nb = std::min(kBlock, n - base);
     PairStart starts[kBlock];
-    bool done[kBlock], ok[kBlock];
+    bool done[kBlock], ok[kBlock], has_lane[kBlock];
+    LaneGeom lane_geom[kBlock];
     Residual rs[kBlock];
     for (int i = 0; i < nb; ++i) {
       J[i].info = SolveInfo();
       starts[i] = startPair(*J[i].A, J[i].pa, *J[i].B, J[i].pb, *J[i].hist);
       done[i] = false;
       ok[i] = false;
+      has_lane[i] = false;
     }
     detail::PairLanes lanes;
     for (int i = 0; i < nb; ++i) {
@@ -482,9 +521,21 @@ void pairContactBatch(PairJob* jobs, int n, const PairSolverOptions& opt, PairBa
                       starts[k].z, starts[k].mu);
       }
       lanes.solve(m, opt.max_iterations, opt.step_tol, opt.residual_tol, isa);
+      // the geometry in the lanes too, where the shapes' support points have the closed form
+      // (equal exponents): finishPair then only refines it, if the options ask for that
+      lanes.finish(m, isa);
       for (int l = 0; l < m; ++l) {
         const int k = idx[l];
         ok[k] = lanes.getLane(l, starts[k].z, starts[k].mu, rs[k], &J[k].info.iterations);
+        if (lanes.fin[l]) {
+          LaneGeom& g = lane_geom[k];
+          g.normal = Vec3(lanes.nrm[0][l], lanes.nrm[1][l], lanes.nrm[2][l]);
+          g.depth = lanes.depth[l];
+          g.sa = Vec3(lanes.sa[0][l], lanes.sa[1][l], lanes.sa[2][l]);
+          g.sb = Vec3(lanes.sb[0][l], lanes.sb[1][l], lanes.sb[2][l]);
+          g.point = Vec3(lanes.pt[0][l], lanes.pt[1][l], lanes.pt[2][l]);
+          has_lane[k] = true;
+        }
       }
     }
     for (int i = 0; i < nb; ++i) {
@@ -493,8 +544,39 @@ void pairContactBatch(PairJob* jobs, int n, const PairSolverOptions& opt, PairBa
         ok[i] = newton(*j.A, j.pa, *j.B, j.pb, starts[i].o, starts[i].L, starts[i].z,
                        starts[i].mu, opt.max_iterations, opt.step_tol, opt.residual_tol,
                        &j.info.iterations, &rs[i]);
-      j.geom = finishPair(*j.A, j.pa, *j.B, j.pb, *j.hist, j.info, opt, starts[i], ok[i], rs[i]);
+      j.geom = finishPair(*j.A, j.pa, *j.B, j.pb, *j.hist, j.info, opt, starts[i], ok[i], rs[i],
+                          has_lane[i] ? &lane_geom[i] : nullptr);
     }
+  }
+}
+
+void floorContactBatch(FloorJob* jobs, int n, PairBatchIsa isa) {
+  constexpr int W = detail::kPairLanes;
+  detail::FloorLanes lanes;
+  int i = 0;
+  while (i < n) {
+    const Superquadric* s = jobs[i].s;
+    if (!s->supportRootEm1()) {
+      jobs[i].geom = floorContact(*s, jobs[i].p);
+      ++i;
+      continue;
+    }
+    int m = 0;
+    while (i + m < n && m < W && jobs[i + m].s == s) ++m;
+    lanes.setShape(*s);
+    for (int l = 0; l < m; ++l) lanes.setLane(l, jobs[i + l].p);
+    lanes.run(m, isa);
+    for (int l = 0; l < m; ++l) {
+      FloorJob& j = jobs[i + l];
+      if (lanes.bad[l]) {
+        j.geom = floorContact(*s, j.p);
+        continue;
+      }
+      j.geom.depth = -lanes.low[2][l];
+      j.geom.normal = Vec3::UnitZ();
+      j.geom.point = Vec3(lanes.low[0][l], lanes.low[1][l], 0.5 * lanes.low[2][l]);
+    }
+    i += m;
   }
 }
 

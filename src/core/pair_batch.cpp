@@ -15,6 +15,8 @@
 
 #include <cmath>
 
+#include "int_root.h"
+
 namespace domino_sim {
 namespace core {
 namespace detail {
@@ -262,6 +264,212 @@ __attribute__((target("avx512f"))) void solveAvx512(PairLanes& B, int n, int max
 }
 #endif
 
+// ---------------------------------------------------------------------------------------
+// finish(): the normal, the overlap, the support points and the contact point of every lane,
+// as finishPair (contact.cpp) computes them from a converged solve with the default options
+
+// w^(1/k) for w >= 0 as intRoot gives it (k = 1, sqrt for k = 2, else the table core: the same
+// bits); a w that is neither zero nor a positive normal number sets bad. Without a branch (the
+// three are computed and one is taken), so that the lanes' loop vectorizes.
+DS_INLINE double laneRoot(double w, const IntRootK& R, double& bad) {
+  const std::uint64_t b = toBits(w);
+  bad = (R.k > 2) & !rootNormal(b) & (w != 0.0) ? 1.0 : bad;
+  const double table = rootCore(b & kMantMask, static_cast<std::int64_t>(b >> 52) - 1023, R);
+  const double root2 = std::sqrt(w);
+  return R.k == 1 ? w : R.k == 2 ? root2 : table;
+}
+
+// the world support point s of a posed shape of equal integer exponents (rotation R, centre P,
+// half lengths h, roots R1 = (e-1)-th, Re = e-th) in world direction u: Superquadric::support,
+// operation for operation, in the body frame
+DS_INLINE void supportOne(const double (*R)[W], const double (*P)[W], const double (*h)[W],
+                          const IntRootK& R1, const IntRootK& Re, int l, double u0, double u1,
+                          double u2, double* s, double& bad) {
+  double d[3], t[3], sum = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    d[i] = R[i][l] * u0 + R[3 + i][l] * u1 + R[6 + i][l] * u2;
+    const double w = std::abs(d[i]) * h[i][l];
+    const double r = laneRoot(w, R1, bad);
+    t[i] = w > 0.0 ? r : 0.0;
+    sum += w * t[i];
+  }
+  const double rs = laneRoot(sum, Re, bad);
+  double y[3];
+  for (int i = 0; i < 3; ++i) y[i] = (d[i] < 0.0 ? -1.0 : 1.0) * h[i][l] * (t[i] / rs);
+  for (int r = 0; r < 3; ++r)
+    s[r] = P[r][l] + (R[3 * r][l] * y[0] + R[3 * r + 1][l] * y[1] + R[3 * r + 2][l] * y[2]);
+}
+
+// K^2 of the level set's curvature K = P H P / |g| (P = I - n n^T, n = g / |g|), from the
+// scaled gradient g and Hessian H (upper triangle), upper triangle out
+DS_INLINE void curvatureSquared(const double* g, const double* H, double* K2) {
+  const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  const double ig = 1.0 / gn;
+  const double n[3] = {g[0] * ig, g[1] * ig, g[2] * ig};
+  const double H00 = H[0], H01 = H[1], H02 = H[2], H11 = H[3], H12 = H[4], H22 = H[5];
+  const double h[3] = {H00 * n[0] + H01 * n[1] + H02 * n[2], H01 * n[0] + H11 * n[1] + H12 * n[2],
+                       H02 * n[0] + H12 * n[1] + H22 * n[2]};
+  const double c = n[0] * h[0] + n[1] * h[1] + n[2] * h[2];
+  // P H P = H - n h^T - h n^T + c n n^T, divided by |g| (written out: no arrays indexed in a
+  // loop, which would keep the lanes' loop from vectorizing)
+  const double n0 = n[0], n1 = n[1], n2 = n[2], h0 = h[0], h1 = h[1], h2 = h[2];
+  const double K00 = (H00 - n0 * h0 - h0 * n0 + c * n0 * n0) * ig;
+  const double K01 = (H01 - n0 * h1 - h0 * n1 + c * n0 * n1) * ig;
+  const double K02 = (H02 - n0 * h2 - h0 * n2 + c * n0 * n2) * ig;
+  const double K11 = (H11 - n1 * h1 - h1 * n1 + c * n1 * n1) * ig;
+  const double K12 = (H12 - n1 * h2 - h1 * n2 + c * n1 * n2) * ig;
+  const double K22 = (H22 - n2 * h2 - h2 * n2 + c * n2 * n2) * ig;
+  // K^2 (K symmetric)
+  K2[0] = K00 * K00 + K01 * K01 + K02 * K02;
+  K2[1] = K00 * K01 + K01 * K11 + K02 * K12;
+  K2[2] = K00 * K02 + K01 * K12 + K02 * K22;
+  K2[3] = K01 * K01 + K11 * K11 + K12 * K12;
+  K2[4] = K01 * K02 + K11 * K12 + K12 * K22;
+  K2[5] = K02 * K02 + K12 * K12 + K22 * K22;
+}
+
+template <int V>
+DS_INLINE void finishLanes(PairLanes& B) {
+  const IntRootK &A1 = *B.ra1, &Ae = *B.ra, &B1 = *B.rb1, &Be = *B.rb;
+  // (results into locals first, as in floorLanes; in stages, each one loop over the lanes,
+  // small enough for the vectorizer)
+  double nrm[3][W], dep[W], sA[3][W], sB[3][W], pt[3][W], good[W], badA[W], badB[W];
+  // the midway normal: from A's level set normal to B's
+  LANES {
+    const double ga0 = B.ga[0][l], ga1 = B.ga[1][l], ga2 = B.ga[2][l];
+    const double gb0 = B.gb[0][l], gb1 = B.gb[1][l], gb2 = B.gb[2][l];
+    const double ia = 1.0 / std::sqrt(ga0 * ga0 + ga1 * ga1 + ga2 * ga2);
+    const double ib = 1.0 / std::sqrt(gb0 * gb0 + gb1 * gb1 + gb2 * gb2);
+    const double u0 = ga0 * ia - gb0 * ib, u1 = ga1 * ia - gb1 * ib, u2 = ga2 * ia - gb2 * ib;
+    const double iu = 1.0 / std::sqrt(u0 * u0 + u1 * u1 + u2 * u2);
+    nrm[0][l] = u0 * iu, nrm[1][l] = u1 * iu, nrm[2][l] = u2 * iu;
+  }
+  // the overlap along it: s_A(u), s_B(-u)
+  LANES {
+    double bad = 0.0, s[3];
+    supportOne(B.Ra, B.pa, B.ha, A1, Ae, l, nrm[0][l], nrm[1][l], nrm[2][l], s, bad);
+    sA[0][l] = s[0], sA[1][l] = s[1], sA[2][l] = s[2], badA[l] = bad;
+  }
+  LANES {
+    double bad = 0.0, s[3];
+    supportOne(B.Rb, B.pb, B.hb, B1, Be, l, -nrm[0][l], -nrm[1][l], -nrm[2][l], s, bad);
+    sB[0][l] = s[0], sB[1][l] = s[1], sB[2][l] = s[2], badB[l] = bad;
+  }
+  LANES {
+    const double u[3] = {nrm[0][l], nrm[1][l], nrm[2][l]};
+    const double sa[3] = {sA[0][l], sA[1][l], sA[2][l]}, sb[3] = {sB[0][l], sB[1][l], sB[2][l]};
+    const double ga[3] = {B.ga[0][l], B.ga[1][l], B.ga[2][l]};
+    const double gb[3] = {B.gb[0][l], B.gb[1][l], B.gb[2][l]};
+    const double depth = u[0] * (sa[0] - sb[0]) + u[1] * (sa[1] - sb[1]) + u[2] * (sa[2] - sb[2]);
+    // the contact point (finishPair): argmin sum_X |K_X (p - s_X)|^2 + k0^2 |p - x|^2 in units
+    // of L (the factor L^2 of every weight cancels), then onto the plane midway between the
+    // support planes
+    const double L = B.L[l];
+    const double x[3] = {B.o[0][l] + L * B.z[0][l], B.o[1][l] + L * B.z[1][l],
+                         B.o[2][l] + L * B.z[2][l]};
+    double Wa[6], Wb[6], Ha[6], Hb[6];
+    for (int m = 0; m < 6; ++m) Ha[m] = B.Ha[m][l], Hb[m] = B.Hb[m][l];
+    curvatureSquared(ga, Ha, Wa);
+    curvatureSquared(gb, Hb, Wb);
+    constexpr double w0 = 1e-4;  // radius 100 L
+    const double M00 = Wa[0] + Wb[0] + w0, M10 = Wa[1] + Wb[1], M20 = Wa[2] + Wb[2],
+                 M11 = Wa[3] + Wb[3] + w0, M21 = Wa[4] + Wb[4], M22 = Wa[5] + Wb[5] + w0;
+    // right-hand side Wa sa + Wb sb + w0 x
+    const double r0 = (Wa[0] * sa[0] + Wa[1] * sa[1] + Wa[2] * sa[2]) +
+                      (Wb[0] * sb[0] + Wb[1] * sb[1] + Wb[2] * sb[2]) + w0 * x[0];
+    const double r1 = (Wa[1] * sa[0] + Wa[3] * sa[1] + Wa[4] * sa[2]) +
+                      (Wb[1] * sb[0] + Wb[3] * sb[1] + Wb[4] * sb[2]) + w0 * x[1];
+    const double r2 = (Wa[2] * sa[0] + Wa[4] * sa[1] + Wa[5] * sa[2]) +
+                      (Wb[2] * sb[0] + Wb[4] * sb[1] + Wb[5] * sb[2]) + w0 * x[2];
+    // Cholesky (unrolled); not positive definite: the midway point
+    const bool bad0 = !(M00 > 0.0);
+    const double l00 = std::sqrt(bad0 ? 1.0 : M00);
+    const double l10 = M10 / l00, l20 = M20 / l00;
+    const double d1 = M11 - l10 * l10;
+    const bool bad1 = !(d1 > 0.0);
+    const double l11 = std::sqrt(bad1 ? 1.0 : d1);
+    const double l21 = (M21 - l20 * l10) / l11;
+    const double d2 = M22 - l20 * l20 - l21 * l21;
+    const bool bad2 = !(d2 > 0.0);
+    const double l22 = std::sqrt(bad2 ? 1.0 : d2);
+    const double y0 = r0 / l00, y1 = (r1 - l10 * y0) / l11, y2 = (r2 - l20 * y0 - l21 * y1) / l22;
+    const double c2 = y2 / l22, c1 = (y1 - l21 * c2) / l11, c0 = (y0 - l10 * c1 - l20 * c2) / l00;
+    const bool pd = !(bad0 | bad1 | bad2);
+    const double base[3] = {pd ? c0 : x[0], pd ? c1 : x[1], pd ? c2 : x[2]};
+    const double plane = 0.5 * (u[0] * (sa[0] + sb[0]) + u[1] * (sa[1] + sb[1]) + u[2] * (sa[2] + sb[2]));
+    const double off = plane - (u[0] * base[0] + u[1] * base[1] + u[2] * base[2]);
+    double p[3];
+    for (int i = 0; i < 3; ++i) p[i] = base[i] + u[i] * off;
+    for (int i = 0; i < 3; ++i) pt[i][l] = p[i];
+    dep[l] = depth;
+    good[l] = (badA[l] == 0.0) & (badB[l] == 0.0) & finite(depth) & finite(p[0]) & finite(p[1]) & finite(p[2]) &
+                      finite(u[0]) & finite(u[1]) & finite(u[2]) ? 1.0 : 0.0;
+  }
+  LANES {
+    for (int i = 0; i < 3; ++i) {
+      B.nrm[i][l] = nrm[i][l], B.sa[i][l] = sA[i][l], B.sb[i][l] = sB[i][l], B.pt[i][l] = pt[i][l];
+    }
+    B.depth[l] = dep[l];
+    B.fin[l] = (B.ok[l] != 0) & (good[l] != 0.0) ? 1 : 0;
+  }
+}
+
+// the lowest point of every lane: floorContact, operation for operation
+template <int V>
+DS_INLINE void floorLanes(FloorLanes& F) {
+  const IntRootK &R1 = *F.r1, &Re = *F.re;
+  // (results into locals first: a store into F could alias the tables' gathers for the
+  // vectorizer, which would then not vectorize the loop)
+  double low[3][W], bads[W];
+  LANES {
+    double bad = 0.0;
+    double d[3], t[3], sum = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      d[i] = -F.R[6 + i][l];
+      const double w = std::abs(d[i]) * F.h[i];
+      const double r = laneRoot(w, R1, bad);
+      t[i] = w > 0.0 ? r : 0.0;
+      sum += w * t[i];
+    }
+    const double rs = laneRoot(sum, Re, bad);
+    double y[3];
+    for (int i = 0; i < 3; ++i) y[i] = (d[i] < 0.0 ? -1.0 : 1.0) * F.h[i] * (t[i] / rs);
+    for (int r = 0; r < 3; ++r)
+      low[r][l] = F.P[r][l] + (F.R[3 * r][l] * y[0] + F.R[3 * r + 1][l] * y[1] + F.R[3 * r + 2][l] * y[2]);
+    bads[l] = bad;
+  }
+  LANES {
+    for (int r = 0; r < 3; ++r) F.low[r][l] = low[r][l];
+    F.bad[l] = bads[l] != 0.0 ? 1 : 0;
+  }
+}
+
+DS_INLINE void floorWidth(FloorLanes& F, int n) {
+  if (n <= 1) floorLanes<1>(F);
+  else if (n == 2) floorLanes<2>(F);
+  else if (n <= 4) floorLanes<4>(F);
+  else floorLanes<8>(F);
+}
+
+void floorBaseline(FloorLanes& F, int n) { floorWidth(F, n); }
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) void floorAvx2(FloorLanes& F, int n) { floorWidth(F, n); }
+__attribute__((target("avx512f"))) void floorAvx512(FloorLanes& F, int n) { floorWidth(F, n); }
+#endif
+
+DS_INLINE void finishWidth(PairLanes& B, int n) {
+  if (n <= 1) finishLanes<1>(B);
+  else if (n == 2) finishLanes<2>(B);
+  else if (n <= 4) finishLanes<4>(B);
+  else finishLanes<8>(B);
+}
+
+void finishBaseline(PairLanes& B, int n) { finishWidth(B, n); }
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) void finishAvx2(PairLanes& B, int n) { finishWidth(B, n); }
+__attribute__((target("avx512f"))) void finishAvx512(PairLanes& B, int n) { finishWidth(B, n); }
+#endif
+
 PairBatchIsa resolve(PairBatchIsa isa) {
   if (isa != PairBatchIsa::kAuto) return pairBatchIsaSupported(isa) ? isa : PairBatchIsa::kBaseline;
   static const PairBatchIsa best = pairBatchIsaSupported(PairBatchIsa::kAvx512) ? PairBatchIsa::kAvx512
@@ -282,6 +490,9 @@ void PairLanes::setShapes(const Superquadric& A, const Superquadric& B) {
     ea1[i] = ea[i] * (ea[i] - 1.0);
     eb1[i] = eb[i] * (eb[i] - 1.0);
   }
+  ra1 = A.supportRootEm1(), ra = A.supportRootE();
+  rb1 = B.supportRootEm1(), rb = B.supportRootE();
+  finishable = ra1 && ra && rb1 && rb;
 }
 
 void PairLanes::setLane(int l, const Superquadric& A, const Pose& a, const Superquadric& B,
@@ -294,6 +505,8 @@ void PairLanes::setLane(int l, const Superquadric& A, const Pose& a, const Super
     pb[i][l] = b.pos[i];
     ia[i][l] = 1.0 / A.half()[i];
     ib[i][l] = 1.0 / B.half()[i];
+    ha[i][l] = A.half()[i];
+    hb[i][l] = B.half()[i];
     o[i][l] = origin[i];
     z[i][l] = z0[i];
   }
@@ -307,6 +520,7 @@ void PairLanes::solve(int n, int max_it, double step_tol, double res_tol, PairBa
     for (int i = 0; i < 9; ++i) Ra[i][l] = Ra[i][0], Rb[i][l] = Rb[i][0];
     for (int i = 0; i < 3; ++i) {
       pa[i][l] = pa[i][0], pb[i][l] = pb[i][0], ia[i][l] = ia[i][0], ib[i][l] = ib[i][0];
+      ha[i][l] = ha[i][0], hb[i][l] = hb[i][0];
       o[i][l] = o[i][0], z[i][l] = z[i][0];
     }
     L[l] = L[0], mu[l] = mu[0];
@@ -317,6 +531,47 @@ void PairLanes::solve(int n, int max_it, double step_tol, double res_tol, PairBa
     case PairBatchIsa::kAvx2: solveAvx2(*this, n, max_it, step_tol, res_tol); return;
 #endif
     default: solveBaseline(*this, n, max_it, step_tol, res_tol); return;
+  }
+}
+
+void PairLanes::finish(int n, PairBatchIsa isa) {
+  if (!finishable) {
+    for (int l = 0; l < W; ++l) fin[l] = 0;
+    return;
+  }
+  switch (resolve(isa)) {
+#ifdef DS_HAVE_X86_VARIANTS
+    case PairBatchIsa::kAvx512: finishAvx512(*this, n); return;
+    case PairBatchIsa::kAvx2: finishAvx2(*this, n); return;
+#endif
+    default: finishBaseline(*this, n); return;
+  }
+}
+
+void FloorLanes::setShape(const Superquadric& s) {
+  r1 = s.supportRootEm1();
+  re = s.supportRootE();
+  for (int i = 0; i < 3; ++i) h[i] = s.half()[i];
+}
+
+void FloorLanes::setLane(int l, const Pose& p) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) R[3 * r + c][l] = p.R(r, c);
+    P[r][l] = p.pos[r];
+  }
+}
+
+void FloorLanes::run(int n, PairBatchIsa isa) {
+  for (int l = n; l < W; ++l) {
+    for (int i = 0; i < 9; ++i) R[i][l] = R[i][0];
+    for (int i = 0; i < 3; ++i) P[i][l] = P[i][0];
+  }
+  switch (resolve(isa)) {
+#ifdef DS_HAVE_X86_VARIANTS
+    case PairBatchIsa::kAvx512: floorAvx512(*this, n); return;
+    case PairBatchIsa::kAvx2: floorAvx2(*this, n); return;
+#endif
+    default: floorBaseline(*this, n); return;
   }
 }
 

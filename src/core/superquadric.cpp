@@ -1,5 +1,7 @@
 #include "domino_sim/core/superquadric.h"
 
+#include "int_root.h"
+
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -55,52 +57,6 @@ inline double sgn(double v) { return v < 0.0 ? -1.0 : 1.0; }
 // The scale 2^q is exact because the result is a normal number for k >= 2.
 
 namespace detail {
-
-namespace {
-
-constexpr int kMaxRoot = 64;
-constexpr int kCells = 64;      // cells of the mantissa m in [1, 2): its top 6 bits
-constexpr int kCellShift = 46;  // 52 - 6
-constexpr int kDivBias = 1100;  // E + k kDivBias >= 0 for every exponent E >= -1086
-constexpr std::uint64_t kMantMask = 0x000FFFFFFFFFFFFFull;
-
-inline std::uint64_t toBits(double v) {
-  std::uint64_t b;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-inline double fromBits(std::uint64_t b) {
-  double v;
-  std::memcpy(&v, &b, sizeof v);
-  return v;
-}
-
-// cell centres c_j = 1 + (j + 1/2)/64 (exact) and their reciprocals (rounded once)
-struct Cells {
-  double c[kCells], inv[kCells];
-  constexpr Cells() : c(), inv() {
-    for (int j = 0; j < kCells; ++j) {
-      c[j] = 1.0 + (j + 0.5) / kCells;
-      inv[j] = 1.0 / c[j];
-    }
-  }
-};
-constexpr Cells kCell;
-
-}  // namespace
-
-/// One table value v ~ a^(1/k) with 26 significant bits and rho = a / v^k - 1.
-struct RootEntry {
-  double v, rho;
-};
-
-struct IntRootK {
-  int k;
-  std::uint64_t magic;     ///< ceil(2^32 / k): floor(n / k) = (n magic) >> 32 for 0 <= n < 2^26
-  double b[7];             ///< C(1/k, n), n = 1..7: (1 + G)^(1/k) = 1 + sum b_n G^n + ...
-  RootEntry cell[kCells];  ///< c_j^(1/k)
-  RootEntry p2[kMaxRoot];  ///< 2^(r/k), r = 0..k-1
-};
 
 namespace {
 
@@ -163,26 +119,6 @@ __attribute__((noinline)) void buildRootOnce(int k) {
   }
 }
 
-// w^(1/k) for w = (1 + mant 2^-52) 2^E, E >= -1086, k >= 2 (the result is then normal)
-inline double rootCore(std::uint64_t mant, int E, const IntRootK& R) {
-  const auto n = static_cast<std::uint32_t>(E + kDivBias * R.k);
-  const auto qb = static_cast<std::uint32_t>((std::uint64_t(n) * R.magic) >> 32);
-  const int r = static_cast<int>(n - qb * static_cast<std::uint32_t>(R.k));  // E = k q + r
-  const int q = static_cast<int>(qb) - kDivBias;
-  const double m = fromBits(mant | 0x3FF0000000000000ull);  // [1, 2)
-  const int j = static_cast<int>(mant >> kCellShift);
-  const double g = (m - kCell.c[j]) * kCell.inv[j];  // m = c_j (1 + g); m - c_j is exact
-  const RootEntry& P = R.p2[r];
-  const RootEntry& C = R.cell[j];
-  const double a = P.rho + C.rho + P.rho * C.rho;  // (1 + rho_r)(1 + rho_j) - 1
-  const double G = (g + a) + g * a;                // (1 + g)(1 + a) - 1
-  const double G2 = G * G, G4 = G2 * G2;
-  const double S = G * (((R.b[0] + G * R.b[1]) + G2 * (R.b[2] + G * R.b[3])) +
-                        G4 * ((R.b[4] + G * R.b[5]) + G2 * R.b[6]));
-  const double T = P.v * C.v;  // exact: 26 + 26 significant bits
-  return (T + T * S) * fromBits(static_cast<std::uint64_t>(q + 1023) << 52);
-}
-
 // zero, subnormal, infinite, negative or NaN w
 double rootSpecial(double w, const IntRootK& R) {
   if (std::isnan(w) || w < 0.0) return std::numeric_limits<double>::quiet_NaN();
@@ -195,7 +131,7 @@ double rootSpecial(double w, const IntRootK& R) {
 
 inline double intRootFast(double w, const IntRootK& R) {
   const std::uint64_t b = toBits(w);
-  if (b - 0x0010000000000000ull < 0x7FE0000000000000ull)  // positive and normal
+  if (rootNormal(b))  // positive and normal
     return rootCore(b & kMantMask, static_cast<int>(b >> 52) - 1023, R);
   return rootSpecial(w, R);
 }

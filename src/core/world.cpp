@@ -329,10 +329,28 @@ bool World::collide(Pass pass) {
     c.state.force = applyContactForce(m_.lawOf(l.a, l.b), l.a, l.b, g, dt, c.state.delta_t, st_, bw_,
                                       !c.state.active && st_.steps > 0);
   }
+  // the floor contacts' geometry (together in SIMD lanes with pair_batch)
+  floor_ids_.clear();
+  forEachFloor([&](int i) {
+    floor_ids_.push_back(i);
+    return true;
+  });
+  floor_jobs_.resize(floor_ids_.size());
+  for (std::size_t n = 0; n < floor_ids_.size(); ++n) {
+    const int i = floor_ids_[n];
+    floor_jobs_[n].s = &m_.shapeOf(i);
+    floor_jobs_[n].p = Pose{st_.x[i], bw_.R[i]};
+  }
+  if (sol.pair_batch) {
+    floorContactBatch(floor_jobs_.data(), static_cast<int>(floor_jobs_.size()));
+  } else {
+    for (FloorJob& j : floor_jobs_) j.geom = floorContact(*j.s, j.p);
+  }
+  std::size_t floor_n = 0;
   const bool floor_ok = forEachFloor([&](int i) {
     ContactState& fs = floor_[i];
     if (predicting_) undo_.floor.emplace_back(i, fs);
-    fs.geom = floorGeometry(m_, i, st_, bw_);
+    fs.geom = floor_jobs_[floor_n++].geom;
     if (fs.geom.depth <= 0.0) return true;
     if (fs.geom.depth > m_.maxFloorDepthOf(i)) {
       fail("numerical blow-up: overlap " + fmtDouble(fs.geom.depth) + " m between " + domino(i) +

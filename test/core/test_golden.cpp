@@ -13,7 +13,11 @@
 // being chaotic, every hash; test/data/golden_paper_row.txt was recorded anew after checking
 // that the physics had not changed: v_inf (and for intRoot the contact-onset times) at s = 1.0,
 // 1.8, 2.6 over seeds agree with the earlier version within the seed scatter (BENCHMARKS.md,
-// "Batched pair solves"; doc/kernels.md).
+// "Batched pair solves"; doc/kernels.md). Recorded anew later on 2026-12-16 for the geometry after
+// the solve in the lanes (normal, overlap, point; floorContact summing in the lanes' order)
+// and the cold start's continuation through integer exponents, after the same check (v_inf
+// over seeds 1-8 at s = 1.0 / 1.8 / 2.6: 1.0582 / 0.9955 / 0.9509 m/s against 1.0574 /
+// 0.9972 / 0.9490 before, sd 0.003-0.005 per run).
 // Re-record (DOMINO_SIM_GOLDEN_RECORD=<file>) only for an intended change of the numerics,
 // with such a check. The hashes assume IEEE doubles and Debian 12's g++ and libm with the
 // project's flags (-O3, no -march=native): a different compiler or libm may legitimately

@@ -2,7 +2,8 @@
 // widths give the same bits, and its results agree with the one-pair solver (pairContact,
 // the scalar path) to rounding, in random touching and near poses of dominoes of several
 // shapes. Pairs it does not batch (non-integer exponents, cold starts) are solved by the
-// scalar path itself, bit for bit.
+// scalar path itself, bit for bit. The batched floor contacts (floorContactBatch) are
+// floorContact's bits, in every instruction set.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -74,20 +75,24 @@ void expectSameBits(const PairJob& x, const PairJob& y, const char* what, std::s
   EXPECT_TRUE(std::memcmp(&x.hist->mu[0], &y.hist->mu[0], 8) == 0) << what << " pair " << i;
   EXPECT_EQ(x.info.iterations, y.info.iterations) << what << " pair " << i;
   EXPECT_EQ(x.info.cold, y.info.cold) << what << " pair " << i;
+  EXPECT_EQ(x.info.lanes, y.info.lanes) << what << " pair " << i;
 }
 
 struct Shapes {
   const char* name;
   Superquadric A, B;
+  bool lane_geometry;  ///< equal exponents on both: the geometry is computed in the lanes too
 };
 
 std::vector<Shapes> shapeSets() {
-  return {{"[2 2 2]", Superquadric(kHalf, Vec3(2, 2, 2)), Superquadric(kHalf, Vec3(2, 2, 2))},
-          {"[7 7 7]", Superquadric(kHalf, Vec3(7, 7, 7)), Superquadric(kHalf, Vec3(7, 7, 7))},
+  return {{"[2 2 2]", Superquadric(kHalf, Vec3(2, 2, 2)), Superquadric(kHalf, Vec3(2, 2, 2)), true},
+          {"[7 7 7]", Superquadric(kHalf, Vec3(7, 7, 7)), Superquadric(kHalf, Vec3(7, 7, 7)), true},
           {"[20 20 20]", Superquadric(kHalf, Vec3(20, 20, 20)),
-           Superquadric(kHalf, Vec3(20, 20, 20))},
+           Superquadric(kHalf, Vec3(20, 20, 20)), true},
+          {"[3 3 3] on [4 4 4], B larger", Superquadric(kHalf, Vec3(3, 3, 3)),
+           Superquadric(1.3 * kHalf, Vec3(4, 4, 4)), true},
           {"[2 10 10] on [7 7 7], B larger", Superquadric(kHalf, Vec3(2, 10, 10)),
-           Superquadric(1.3 * kHalf, Vec3(7, 7, 7))}};
+           Superquadric(1.3 * kHalf, Vec3(7, 7, 7)), false}};
 }
 
 }  // namespace
@@ -128,7 +133,7 @@ TEST(PairBatch, AgreesWithTheOnePairSolverToRounding) {
     std::vector<PairJob> jobs = jobsOf(s.A, s.B, c);
     pairContactBatch(jobs.data(), n);
     double worst_depth = 0.0, worst_normal = 0.0, worst_point = 0.0;
-    int same_iterations = 0, touching = 0;
+    int same_iterations = 0, touching = 0, lanes = 0;
     for (int i = 0; i < n; ++i) {
       MidwayHistory h = base[i].hist;
       SolveInfo info;
@@ -140,6 +145,8 @@ TEST(PairBatch, AgreesWithTheOnePairSolverToRounding) {
       worst_normal = std::max(worst_normal, (jobs[i].geom.normal - g.normal).norm());
       worst_point = std::max(worst_point, (jobs[i].geom.point - g.point).norm());
       same_iterations += jobs[i].info.iterations == info.iterations;
+      lanes += jobs[i].info.lanes;
+      EXPECT_FALSE(info.lanes);
     }
     std::printf("%s: %d of %d touching; largest differences: depth %.3g m, normal %.3g rad, "
                 "point %.3g m; same iteration count in %d\n",
@@ -154,6 +161,90 @@ TEST(PairBatch, AgreesWithTheOnePairSolverToRounding) {
     EXPECT_LT(worst_normal, 1e-13) << s.name;
     EXPECT_LT(worst_point, 1e-13) << s.name;
     EXPECT_EQ(same_iterations, n) << s.name;
+    EXPECT_EQ(lanes, s.lane_geometry ? n : 0) << s.name << ": geometry from the lanes";
+  }
+}
+
+TEST(PairBatch, RefinementAndLineOverlapStartFromTheLanesGeometry) {
+  // overlap_model least (descent to the penetration depth) and line: finishPair works on the
+  // lanes' normal, overlap and support points, and agrees with pairContact as the plain
+  // geometry does; where the descent does not take over, the geometry is the plain one, bit
+  // for bit (so least gives the support model's wave wherever it keeps the midway normal)
+  const Superquadric S(kHalf, Vec3(7, 7, 7));
+  for (const bool line : {false, true}) {
+    PairSolverOptions opt;
+    if (line) opt.line_overlap = true; else opt.refine_iterations = 30;
+    const int n = 60;
+    std::vector<Case> base = makeCases(S, S, n, 15);
+    std::vector<Case> c = base, p = base;
+    std::vector<PairJob> jobs = jobsOf(S, S, c), plain = jobsOf(S, S, p);
+    pairContactBatch(jobs.data(), n, opt);
+    pairContactBatch(plain.data(), n);
+    double worst_depth = 0.0, worst_point = 0.0;
+    int refined = 0;
+    for (int i = 0; i < n; ++i) {
+      MidwayHistory h = base[i].hist;
+      SolveInfo info;
+      const ContactGeom g = pairContact(S, base[i].pa, S, base[i].pb, h, &info, opt);
+      EXPECT_TRUE(jobs[i].info.lanes) << i;
+      EXPECT_EQ(jobs[i].info.refined, info.refined) << i;
+      refined += info.refined;
+      worst_depth = std::max(worst_depth, std::abs(jobs[i].geom.depth - g.depth));
+      worst_point = std::max(worst_point, (jobs[i].geom.point - g.point).norm());
+      if (!jobs[i].info.refined) {
+        EXPECT_TRUE(sameBits(jobs[i].geom.point, plain[i].geom.point)) << i;
+        EXPECT_TRUE(sameBits(jobs[i].geom.normal, plain[i].geom.normal)) << i;
+        if (!line) EXPECT_TRUE(std::memcmp(&jobs[i].geom.depth, &plain[i].geom.depth, 8) == 0) << i;
+      }
+    }
+    std::printf("%s: %d of %d refined; largest differences against pairContact: depth %.3g m, "
+                "point %.3g m\n", line ? "line" : "least", refined, n, worst_depth, worst_point);
+    EXPECT_LT(worst_depth, 1e-16);
+    EXPECT_LT(worst_point, 1e-13);
+  }
+}
+
+TEST(PairBatch, BatchedFloorContactsAreFloorContactsBitForBit) {
+  // random poses over a tilt of 0 to 90 degrees and any yaw, lifted so that some touch;
+  // runs of one shape (lanes of 1 to 8), shapes of other exponents between them (non-integer,
+  // unequal: one by one), in every instruction set
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::vector<Superquadric> shapes = {
+      Superquadric(kHalf, Vec3(2, 2, 2)), Superquadric(kHalf, Vec3(3, 3, 3)),
+      Superquadric(kHalf, Vec3(7, 7, 7)), Superquadric(kHalf, Vec3(20, 20, 20)),
+      Superquadric(kHalf, Vec3(7.3, 7.3, 7.3)), Superquadric(kHalf, Vec3(2, 10, 10))};
+  std::vector<FloorJob> jobs;
+  for (int run = 0; run < 40; ++run) {
+    const Superquadric* s = &shapes[run % shapes.size()];
+    const int len = 1 + static_cast<int>(u(rng) * 11);  // 1 to 11: lanes of 8 and the rest
+    for (int k = 0; k < len; ++k) {
+      FloorJob j;
+      j.s = s;
+      const Mat3 R = (Eigen::AngleAxisd(2 * M_PI * u(rng), Vec3::UnitZ()) *
+                      Eigen::AngleAxisd(0.5 * M_PI * u(rng), Vec3::UnitY()) *
+                      Eigen::AngleAxisd(0.3 * (u(rng) - 0.5), Vec3::UnitX()))
+                         .toRotationMatrix();
+      j.p = Pose{Vec3(u(rng) - 0.5, u(rng) - 0.5, 0.0), R};
+      j.p.pos.z() = -floorContact(*s, j.p).depth + 4e-4 * (u(rng) - 0.5);
+      jobs.push_back(j);
+    }
+  }
+  // an axis-aligned pose (support directions with zero components) in a run too
+  jobs[1].p.R = Mat3::Identity();
+  int touching = 0;
+  for (const FloorJob& j : jobs) touching += floorContact(*j.s, j.p).depth > 0.0;
+  EXPECT_GT(touching, static_cast<int>(jobs.size()) / 4);
+  for (PairBatchIsa isa : {PairBatchIsa::kBaseline, PairBatchIsa::kAvx2, PairBatchIsa::kAvx512}) {
+    if (!pairBatchIsaSupported(isa)) continue;
+    std::vector<FloorJob> b = jobs;
+    floorContactBatch(b.data(), static_cast<int>(b.size()), isa);
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const ContactGeom g = floorContact(*b[i].s, b[i].p);
+      EXPECT_TRUE(std::memcmp(&b[i].geom.depth, &g.depth, 8) == 0) << pairBatchIsaName(isa) << " " << i;
+      EXPECT_TRUE(sameBits(b[i].geom.point, g.point)) << pairBatchIsaName(isa) << " " << i;
+      EXPECT_TRUE(sameBits(b[i].geom.normal, g.normal)) << pairBatchIsaName(isa) << " " << i;
+    }
   }
 }
 

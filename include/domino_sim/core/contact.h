@@ -63,6 +63,8 @@ struct SolveInfo {
   bool fallback = false;  ///< Newton failed; depth was taken along the last good normal
   int refine_iterations = 0;  ///< descent iterations from the midway normal (step 3)
   bool refined = false;       ///< the descended normal replaced the midway normal
+  bool lanes = false;         ///< the normal, overlap and point came from SIMD lanes
+                              ///< (pairContactBatch), not from the one-pair path
 };
 
 struct PairSolverOptions {
@@ -132,10 +134,24 @@ const char* pairBatchIsaName(PairBatchIsa isa = PairBatchIsa::kAuto);
 /// pairContact for n pairs at once. The warm-started Newton solves of the pairs whose two
 /// shapes have integer exponents run together in SIMD lanes, 8 pairs of the same exponents at
 /// a time (jobs in order; the lanes do not mix, so a pair's result does not depend on the
-/// others); cold starts and other shapes are solved one by one. The result of a pair equals
-/// pairContact's to rounding (the lane kernel sums in its own order; test_pair_batch).
+/// others), and so does the geometry after them (normal, overlap, point) when both shapes have
+/// equal exponents and opt asks for no refinement; cold starts and other shapes are solved
+/// one by one. The result of a pair equals pairContact's to rounding (the lane kernel sums in
+/// its own order; test_pair_batch).
 void pairContactBatch(PairJob* jobs, int n, const PairSolverOptions& opt = PairSolverOptions(),
                       PairBatchIsa isa = PairBatchIsa::kAuto);
+
+/// One body of a batched floor evaluation (floorContactBatch).
+struct FloorJob {
+  const Superquadric* s = nullptr;
+  Pose p;
+  ContactGeom geom;  ///< out
+};
+
+/// floorContact for n bodies at once: runs of consecutive jobs on one shape of equal integer
+/// exponents are evaluated in SIMD lanes, 8 at a time (the others one by one). The result is
+/// floorContact's, bit for bit (test_pair_batch).
+void floorContactBatch(FloorJob* jobs, int n, PairBatchIsa isa = PairBatchIsa::kAuto);
 
 /// Penetration along a given unit direction u (A towards B): u . (s_A(u) - s_B(-u)).
 /// Its minimum over u is the penetration depth. Also returns the two support points.

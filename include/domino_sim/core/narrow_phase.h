@@ -27,10 +27,5 @@ void finishPairSolve(const PairJob& job, const Vec3& shift, PairContact& c, Worl
 /// The pair solver's options for the model's contact settings.
 PairSolverOptions pairOptions(const Model& m);
 
-/// Geometry of body i with the floor at its current pose.
-inline ContactGeom floorGeometry(const Model& m, int i, const SimState& st, const BodyWork& bw) {
-  return floorContact(m.shapeOf(i), Pose{st.x[i], bw.R[i]});
-}
-
 }  // namespace core
 }  // namespace domino_sim

@@ -61,6 +61,10 @@ class Superquadric {
   /// form for equal exponents: pow()-free and cbrt()-free for integer ones, see intRoot;
   /// a 1-D monotone root solve otherwise).
   Vec3 support(const Vec3& d) const;
+  /// Equal integer exponents e: the constants of the (e-1)-th and e-th roots support() takes
+  /// (the batched solves of contact.h use them per lane); nullptr otherwise.
+  const detail::IntRootK* supportRootEm1() const { return root_em1_; }
+  const detail::IntRootK* supportRootE() const { return root_e_; }
   /// Radius of a sphere about the centre that contains the shape (m).
   double boundingRadius() const { return half_.norm(); }
 

@@ -184,6 +184,8 @@ class World {
   std::vector<PairJob> jobs_;        ///< the near pairs' solves (pairContactBatch)
   std::vector<int> job_contact_;     ///< their contacts
   std::vector<Vec3> job_shift_;      ///< and frames (preparePair)
+  std::vector<int> floor_ids_;       ///< the bodies whose floor contacts a step evaluates
+  std::vector<FloorJob> floor_jobs_; ///< and their evaluations (floorContactBatch)
   PairSolverOptions pair_opt_;
   std::vector<BodyPose> prev_;       ///< start-of-step state of the awake bodies
   std::vector<int> fresh_;           ///< Heun: bodies without a history, and their slopes
