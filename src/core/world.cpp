@@ -581,6 +581,58 @@ double World::maxSpeed() const {
   return v;
 }
 
+double World::elasticEnergy() const {
+  // 1/2 k_n delta^2 + 1/2 k_t |delta_t|^2 of every touching contact, with the law's series
+  // stiffnesses. The overlaps are those of the current poses: a contact with an awake body is
+  // measured anew (the floor in closed form, a pair by the midway solve warm-started from a
+  // copy of its history), since the last evaluation saw the poses before the integration.
+  // Contacts between resting bodies keep the overlap of their last evaluation (neither body
+  // has been integrated since, but for the last step of one falling asleep); a resting body's
+  // floor contact not yet evaluated (before the first step) is measured.
+  auto springs = [](const PairLaw& law, double depth, const Vec3& delta_t) {
+    if (!(depth > 0.0)) return 0.0;
+    double e = 0.5 * law.kn * depth * depth;
+    if (law.spring) e += 0.5 * law.kt * delta_t.squaredNorm();
+    return e;
+  };
+  auto pose = [this](int i) { return Pose{st_.x[i], st_.q[i].toRotationMatrix()}; };
+  double e = 0.0;
+  for (std::size_t i = 0; i < bodyCount(); ++i) {
+    const int a = static_cast<int>(i);
+    if (m_.floor) {
+      const ContactState& fs = floor_[i];
+      const double depth = st_.awake[i] || !fs.active ? floorContact(m_.shapeOf(a), pose(a)).depth
+                                                      : fs.geom.depth;
+      e += springs(m_.floorLawOf(a), depth, fs.delta_t);
+    }
+    for (int k = pairs_.first(a); k >= 0; k = pairs_.next(k, a)) {
+      const PairLink& l = pairs_.link(k);
+      if (l.a != a) continue;  // each pair once
+      const PairContact& c = pairs_.at(k);
+      double depth = 0.0;
+      if (st_.awake[l.a] || st_.awake[l.b]) {
+        // in the frame narrow_phase.cpp solves in (the whole metres of body a's position)
+        const Vec3 shift(std::trunc(st_.x[l.a].x()), std::trunc(st_.x[l.a].y()),
+                         std::trunc(st_.x[l.a].z()));
+        Pose pa = pose(l.a), pb = pose(l.b);
+        pa.pos -= shift;
+        pb.pos -= shift;
+        const Superquadric &A = m_.shapeOf(l.a), &B = m_.shapeOf(l.b);
+        if (boxesOverlap(A.half(), pa, B.half(), pb, m_.box_margin)) {
+          MidwayHistory h = c.hist;
+          if (!c.near) h.reset();
+          for (int n = 0; n < h.count; ++n) h.x[n] -= shift;
+          depth = pairContact(A, pa, B, pb, h, nullptr, pair_opt_).depth;
+        }
+      } else if (c.state.active && c.near) {
+        depth = c.state.geom.depth;
+      }
+      e += springs(m_.lawOf(l.a, l.b), depth, c.state.delta_t);
+    }
+  }
+  return e;
+}
+
 double World::potentialEnergy() const {
   double e = 0.0;
   for (std::size_t i = 0; i < bodyCount(); ++i)

@@ -342,3 +342,52 @@ TEST(Wave, BlockinessRaisesContactHeightAndSpeed) {
     prev_v = v;
   }
 }
+
+// World::elasticEnergy: the springs of Eqs. (1)-(2) with the law's series stiffnesses, at the
+// current poses. A domino standing at its static floor overlap d holds 1/2 k_n d^2 (k_n the
+// floor law's). Two spheres released from an overlap without damping or gravity trade it for
+// kinetic energy, kinetic + elastic staying what the spring held to 9e-5 of it (an overlap one
+// step behind the poses would be off by 2%); set sliding as well, they load the tangential
+// spring, whose first-order update lets the sum drift by ~1.5e-3 of it while it sticks.
+TEST(World, ElasticEnergyIsTheContactSprings) {
+  {
+    const SimConfig cfg = paperConfig();
+    World w(cfg, tiltedDomino(cfg, 0.0));
+    const double d = domino_sim::core::staticFloorOverlap(cfg, w.mass(0).mass);
+    const double e = 0.5 * w.model().floorLawOf(0).kn * d * d;
+    EXPECT_NEAR(w.elasticEnergy(), e, 1e-9 * e);
+    ASSERT_TRUE(runUntil(w, 0.2));
+    EXPECT_NEAR(w.elasticEnergy(), e, 1e-6 * e);
+  }
+  SimConfig cfg = paperConfig();
+  cfg.solver.gravity = 0.0;
+  cfg.solver.dt = 1e-5;
+  cfg.contact.eta_n = cfg.contact.eta_t = 0.0;
+  cfg.contact.mu_dd = 1.0;  // the tangential spring sticks for the first half of the contact
+  const double r = 0.01, d0 = 1e-5;
+  const Scene sc = domino_sim::test::twoSpheres(r, 631.0, 2.0 * r - d0, 0.0);
+  for (const double slide : {0.0, 1e-2}) {
+    World w(cfg, sc);
+    const PairLaw& law = w.model().lawOf(0, 1);
+    EXPECT_NEAR(w.elasticEnergy(), 0.5 * law.kn * d0 * d0, 1e-12 * law.kn * d0 * d0);
+    w.setBodyState(1, w.state().x[1], w.state().q[1], Vec3(0.0, slide, 0.0), Vec3::Zero());
+    const double e0 = w.kineticEnergy() + w.elasticEnergy();
+    double worst = 0.0, tangential = 0.0;
+    std::vector<ContactInfo> cs;
+    // until the spheres are apart at the poses now (slide: while the spring sticks, 0.5 ms)
+    for (int n = 0; n < (slide > 0.0 ? 50 : 10000) && w.step(); ++n) {
+      w.currentContacts(cs);
+      const double el = w.elasticEnergy();
+      if (cs.empty() || el == 0.0) break;
+      worst = std::max(worst, std::abs(w.kineticEnergy() + el - e0));
+      tangential = std::max(tangential, el - 0.5 * law.kn * cs[0].geom.depth * cs[0].geom.depth);
+    }
+    if (slide > 0.0) {
+      EXPECT_LT(worst, 3e-3 * e0);
+      EXPECT_GT(tangential, 0.01 * e0) << "the tangential spring took no energy";
+    } else {
+      EXPECT_LT(worst, 2e-4 * e0);
+      EXPECT_LT(tangential, 1e-12 * e0);
+    }
+  }
+}

@@ -108,6 +108,19 @@ class World {
   double maxSpeed() const;
   /// Gravitational potential energy sum m g z (J).
   double potentialEnergy() const;
+  /// Elastic energy stored in the contact springs of Eqs. (1)-(2) (J): 1/2 k_n delta^2 of
+  /// the normal spring and 1/2 k_t |delta_t|^2 of the tangential one (FrictionModel::kSpring)
+  /// at every pair and floor contact with overlap, with the series stiffnesses the force law
+  /// uses (Model::lawOf, floorLawOf). Overlaps are those of the current poses (contacts with
+  /// an awake body are measured anew, a pair by a warm-started solve of its own; those
+  /// between resting bodies as last evaluated), the tangential springs as the last step left
+  /// them. Costs a pair solve per near pair of an awake body: a read-out, not for every step
+  /// of a production run. kineticEnergy() + potentialEnergy() + elasticEnergy() is the
+  /// model's mechanical energy: KE + PE alone rises whenever a contact unloads. It falls
+  /// without input but for the scheme's own gains (doc/accuracy.md, "Hard cases"): a contact
+  /// first seen with overlap d0 holds 1/2 k_n d0^2 that no force paid for; a sliding contact's
+  /// spring is set to carry the Coulomb cap, dashpot share included; the integrator's error.
+  double elasticEnergy() const;
   /// Mass properties of body i.
   const MassProperties& mass(std::size_t i) const { return m_.shapes[m_.shape[i]].mass; }
   const Superquadric& shape(std::size_t i) const { return m_.shapeOf(static_cast<int>(i)); }
