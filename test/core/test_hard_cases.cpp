@@ -1,14 +1,17 @@
 // Hard cases (issue 7): the first domino pushed at 10x and 100x the paper's angular velocity,
-// a domino dropped from 1 m onto the row, and a 60 s run after the wave. Energy (kinetic plus
-// m g z of every body) must never rise above its value right after the push, quaternions stay
-// unit, and, with sleeping on (the default), resting dominoes do not creep. What does not pass
-// (creep and a slow energy gain with sleeping off, the upright drop stopped by the overlap
-// bound) is measured in doc/accuracy.md ("Hard cases"), not asserted here.
+// a domino dropped from 1 m onto the row, and a 60 s run after the wave. Through the impacts the
+// bodies' energy (kinetic plus m g z) must never rise above its value right after the push;
+// after the wave the model's energy (the bodies' plus the contact springs') must never rise;
+// quaternions stay unit, and, with sleeping on (the default), resting dominoes do not creep.
+// What does not pass (creep and a slow energy gain with sleeping off, the upright drop stopped
+// by the overlap bound) is measured in doc/accuracy.md ("Hard cases"), not asserted here.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "domino_sim/core/params.h"
 #include "domino_sim/core/world.h"
@@ -22,7 +25,17 @@ namespace {
 /// dz = 0.2 um, against a row's mechanical energy of ~1e-2 J. Round-off is ~1e-14 J.
 constexpr double kEnergyTol = 1e-8;
 
-double energy(const World& w) { return w.kineticEnergy() + w.potentialEnergy(); }
+/// What the bodies carry: kinetic and m g z. Through impacts it is checked against its start:
+/// the model's energy (below) is not bounded by its start there, since a contact first seen
+/// with overlap d0 (up to the approach speed times dt) holds 1/2 k_n d0^2 that no force has
+/// paid for, the explicit onset's gain (seeds 1..8: up to 7.7e-5 J at the 10x push, 2.1e-5 J
+/// at the tilted drop; doc/accuracy.md), which the collision then dissipates with much more.
+double bodyEnergy(const World& w) { return w.kineticEnergy() + w.potentialEnergy(); }
+
+/// The model's mechanical energy: the bodies' and the contact springs' (World::elasticEnergy,
+/// ~1e-5 J in the fallen row). Without impacts this is what cannot rise: KE + PE alone rises by
+/// up to 1.9e-8 J after the wave while a settling domino's contacts unload (doc/accuracy.md).
+double energy(const World& w) { return bodyEnergy(w) + w.elasticEnergy(); }
 
 double worstQuatError(const World& w) {
   double e = 0.0;
@@ -41,8 +54,8 @@ bool finiteState(const World& w) {
 
 /// What a run did, checked every step.
 struct Watch {
-  double e0 = 0.0;         ///< energy at the start (right after the push)
-  double above = -1e300;   ///< largest E(t) - e0
+  double e0 = 0.0;         ///< bodies' energy at the start (right after the push)
+  double above = -1e300;   ///< largest bodyEnergy(t) - e0
   double quat = 0.0;       ///< largest | |q| - 1 |
   bool finite = true;
 };
@@ -50,9 +63,9 @@ struct Watch {
 /// Step w until time t or an error, watching energy and quaternions every step.
 Watch runWatched(World& w, double t) {
   Watch r;
-  r.e0 = energy(w);
+  r.e0 = bodyEnergy(w);
   while (w.time() < t - 1e-12 && w.step()) {
-    r.above = std::max(r.above, energy(w) - r.e0);
+    r.above = std::max(r.above, bodyEnergy(w) - r.e0);
     r.quat = std::max(r.quat, worstQuatError(w));
   }
   r.finite = finiteState(w);
@@ -130,7 +143,7 @@ TEST(HardCases, PushHundredTimesThePaper) {
     EXPECT_GE(w.metrics().front, 5);  // the blow-through has reached several dominoes
     EXPECT_LT(r.above, kEnergyTol);
     EXPECT_LT(r.quat, 1e-12);
-    EXPECT_LT(energy(w), 0.5 * r.e0);  // collisions dissipate
+    EXPECT_LT(bodyEnergy(w), 0.5 * r.e0);  // collisions dissipate
   }
 }
 
@@ -168,7 +181,7 @@ TEST_P(DroppedDomino, LandsWithoutEnergyGainOrBlowUp) {
   EXPECT_LT(w.state().v[d].norm(), 1e-3);
   // the landing knocked the row over (and with the push, the wave reached the end)
   if (push) EXPECT_EQ(w.metrics().front, cfg.scene.count);
-  EXPECT_LT(energy(w), r.e0 - 0.5 * w.mass(d).mass * cfg.solver.gravity);  // the fall's 1 m is gone
+  EXPECT_LT(bodyEnergy(w), r.e0 - 0.5 * w.mass(d).mass * cfg.solver.gravity);  // the fall's 1 m is gone
 }
 
 // Upright without a push is not here: the flat bottom landing on the top face of domino 15
@@ -179,17 +192,23 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(std::make_pair(0.5, false), std::make_pair(M_PI / 2, false),
                       std::make_pair(0.0, true), std::make_pair(0.5, true)));
 
-// The paper row, 60 s: after the wave (over by ~1 s) the energy does not rise, every body
-// falls asleep, and over the last 30 s nothing moves (sleeping freezes the resting bodies;
-// with sleeping off they creep, doc/accuracy.md).
-TEST(HardCases, SixtySecondsAfterTheWaveSleeping) {
-  const SimConfig cfg;
+// The paper row, 60 s, seeds 1..8: after the wave (over by ~1 s) the model's energy does not
+// rise (its largest rise over seeds 1..8 is 3.4e-9 J; KE + PE alone rises by up to 1.9e-8 J),
+// every body falls asleep, and over the last 30 s nothing moves (sleeping freezes the resting
+// bodies; with sleeping off they creep, doc/accuracy.md). ~1 s a seed.
+class SixtySecondsAfterTheWave : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(SixtySecondsAfterTheWave, Sleeping) {
+  SimConfig cfg;
+  cfg.scene.seed = GetParam();
   ASSERT_TRUE(cfg.solver.sleep);
   World w(cfg);
   ASSERT_TRUE(domino_sim::test::runUntil(w, 2.0)) << w.errorMessage();
   EXPECT_EQ(w.metrics().front, cfg.scene.count);
-  // energy never rises: each E(t) against the lowest value before it
+  // energy never rises: each E(t) against the lowest value before it (the bodies' energy
+  // alone is followed the same way for the message only)
   double low = energy(w), rise = 0.0, quat = 0.0;
+  double low_bodies = bodyEnergy(w), rise_bodies = 0.0;
   std::vector<Vec3> x30;
   std::vector<Quat> q30;
   double late_speed = 0.0;
@@ -198,6 +217,9 @@ TEST(HardCases, SixtySecondsAfterTheWaveSleeping) {
     const double e = energy(w);
     rise = std::max(rise, e - low);
     low = std::min(low, e);
+    const double eb = bodyEnergy(w);
+    rise_bodies = std::max(rise_bodies, eb - low_bodies);
+    low_bodies = std::min(low_bodies, eb);
     if (w.state().steps % 100 == 0) quat = std::max(quat, worstQuatError(w));
     if (x30.empty() && w.time() >= 30.0 - 1e-12) {
       x30 = w.state().x;
@@ -205,7 +227,7 @@ TEST(HardCases, SixtySecondsAfterTheWaveSleeping) {
     }
     if (!x30.empty()) late_speed = std::max(late_speed, w.maxSpeed());
   }
-  EXPECT_LT(rise, kEnergyTol);
+  EXPECT_LT(rise, kEnergyTol) << "J (KE + PE alone rose by " << rise_bodies << " J)";
   EXPECT_LT(quat, 1e-12);
   EXPECT_EQ(w.stats().awake, 0) << "still awake at 60 s";
   EXPECT_LT(late_speed, 1e-6) << "m/s, over the last 30 s";
@@ -217,3 +239,8 @@ TEST(HardCases, SixtySecondsAfterTheWaveSleeping) {
   EXPECT_LT(drift / 30.0, 1e-6) << "m/s mean drift over the last 30 s";
   EXPECT_LT(turn, 1e-6) << "rad over the last 30 s";
 }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, SixtySecondsAfterTheWave, ::testing::Range<std::uint64_t>(1, 9),
+                         [](const ::testing::TestParamInfo<std::uint64_t>& p) {
+                           return "seed" + std::to_string(p.param);
+                         });
