@@ -207,6 +207,33 @@ void BM_FloorContact(benchmark::State& state) {
 }
 BENCHMARK(BM_FloorContact)->Apply(kernelExponents);
 
+// n floor contacts of one shape (the poses of BM_FloorContact) together by floorContactBatch
+// with instruction set isa (as BM_PairContactBatch: 0 auto, 1 baseline SSE2, 2 AVX2,
+// 3 AVX-512), or (isa -1) one by one with floorContact; ns_per_body: the time per body (s).
+void BM_FloorContactBatch(benchmark::State& state) {
+  const Superquadric s(Vec3(0.00385, 0.01095, 0.0216), Vec3(7, 7, 7));
+  const int n = static_cast<int>(state.range(0));
+  const int isa = static_cast<int>(state.range(1));
+  std::vector<FloorJob> jobs(n);
+  for (int i = 0; i < n; ++i) {
+    jobs[i].s = &s;
+    jobs[i].p = Pose{Vec3(0.0, 0.0, 0.0216),
+                     Eigen::AngleAxisd(0.2 + 0.01 * std::sin(0.1 * i), Vec3::UnitY()).toRotationMatrix()};
+  }
+  for (auto _ : state) {
+    if (isa < 0) {
+      for (FloorJob& j : jobs) j.geom = floorContact(s, j.p);
+    } else {
+      floorContactBatch(jobs.data(), n, static_cast<PairBatchIsa>(isa));
+    }
+    benchmark::DoNotOptimize(jobs[0].geom.depth);
+  }
+  state.counters["ns_per_body"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FloorContactBatch)->ArgsProduct({{1, 8, 11}, {-1, 1, 2, 3}})->ArgNames({"n", "isa"});
+
 // One support point (body frame) over 256 precomputed random unit directions: the closed form
 // and its roots, nothing else.
 void BM_Support(benchmark::State& state) {

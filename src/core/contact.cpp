@@ -563,6 +563,13 @@ void floorContactBatch(FloorJob* jobs, int n, PairBatchIsa isa) {
     }
     int m = 0;
     while (i + m < n && m < W && jobs[i + m].s == s) ++m;
+    if (m < 4) {
+      // fewer lanes than pay for their set-up (bench_step BM_FloorContactBatch): one by one,
+      // which gives the same bits
+      for (int l = 0; l < m; ++l) jobs[i + l].geom = floorContact(*s, jobs[i + l].p);
+      i += m;
+      continue;
+    }
     lanes.setShape(*s);
     for (int l = 0; l < m; ++l) lanes.setLane(l, jobs[i + l].p);
     lanes.run(m, isa);

@@ -206,7 +206,7 @@ TEST(PairBatch, RefinementAndLineOverlapStartFromTheLanesGeometry) {
 
 TEST(PairBatch, BatchedFloorContactsAreFloorContactsBitForBit) {
   // random poses over a tilt of 0 to 90 degrees and any yaw, lifted so that some touch;
-  // runs of one shape (lanes of 1 to 8), shapes of other exponents between them (non-integer,
+  // runs of one shape (lanes of 4 to 8, shorter runs one by one), shapes of other exponents between them (non-integer,
   // unequal: one by one), in every instruction set
   std::mt19937_64 rng(16);
   std::uniform_real_distribution<double> u(0.0, 1.0);

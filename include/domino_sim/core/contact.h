@@ -149,8 +149,8 @@ struct FloorJob {
 };
 
 /// floorContact for n bodies at once: runs of consecutive jobs on one shape of equal integer
-/// exponents are evaluated in SIMD lanes, 8 at a time (the others one by one). The result is
-/// floorContact's, bit for bit (test_pair_batch).
+/// exponents are evaluated in SIMD lanes, 4 to 8 at a time (the others one by one). The result
+/// is floorContact's, bit for bit (test_pair_batch).
 void floorContactBatch(FloorJob* jobs, int n, PairBatchIsa isa = PairBatchIsa::kAuto);
 
 /// Penetration along a given unit direction u (A towards B): u . (s_A(u) - s_B(-u)).
