@@ -30,7 +30,11 @@ bool preparePair(const Model& m, int a, int b, const SimState& st, const BodyWor
   job.pb = Pose{moved ? Vec3(st.x[b] - shift) : st.x[b], bw.R[b]};
   job.A = &m.shapeOf(a);
   job.B = &m.shapeOf(b);
-  if (!boxesOverlap(job.A->half(), job.pa, job.B->half(), job.pb, m.box_margin)) {
+  // a pair that overlapped at the last evaluation skips the box test: its boxes, grown by
+  // the margin, still overlap unless the bodies moved apart by more than the margin within
+  // one step, and then the solve finds them apart (no force either way, as without the test)
+  const bool touched = c.near && c.state.active;
+  if (!touched && !boxesOverlap(job.A->half(), job.pa, job.B->half(), job.pb, m.box_margin)) {
     c.near = false;
     c.hist.reset();
     return false;
