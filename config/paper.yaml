@@ -42,7 +42,7 @@ gravity: 9.81          # along -z (m/s^2); [0, 100]
 box_margin: 2.0e-4     # narrow-phase boxes grow by min(box_margin, box_margin_ratio x smallest half length) (m); (0, 0.01]
 box_margin_ratio: 0.05 # (-); (0, 1]
 broadphase_margin: 1.0e-3  # broad-phase boxes are enlarged by this; refreshed after a body moved this far (m); [0, 0.1]
-pair_batch: true       # solve the pair contacts of a step together, 8 at a time in SIMD lanes (-); true|false
+pair_batch: true       # solve the contacts of a step together, up to 8 at a time in SIMD lanes: the pair solves with their geometry, and the floor contacts (-); true|false
 sleep: true            # skip bodies that, with all they touch, have been still for sleep_time (-); true|false
 sleep_speed: 0.002     # still below this speed, and spin times radius (m/s); (0, 1]
 sleep_time: 0.05       # stillness needed before a body sleeps (s); (0, 10]

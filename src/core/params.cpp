@@ -186,7 +186,7 @@ ParamTable<SimConfig> buildTable() {
          "the broad phase's boxes are enlarged by this, refreshed after a body moved this far",
          [](auto& c) -> auto& { return c.solver.broadphase_margin; });
   t.boolean("pair_batch", true,
-            "solve the pair contacts of a step together, 8 at a time in SIMD lanes (false: one by one; they agree to rounding)",
+            "solve the contacts of a step together, up to 8 at a time in SIMD lanes: the pair solves with their geometry, and the floor contacts (false: one by one; pairs agree to rounding, floor contacts bit for bit)",
             [](auto& c) -> auto& { return c.solver.pair_batch; });
   t.boolean("sleep", true, "skip bodies that, with all they touch, have been still for sleep_time",
             [](auto& c) -> auto& { return c.solver.sleep; });
