@@ -324,9 +324,6 @@ inline void pushSolution(MidwayHistory& hist, const Vec3& x, double mu, const Ve
   hist.last_normal = normal;
 }
 
-// The rest of pairContact once the warm Newton solve has run (ok: it converged at (st.z,
-// st.mu) with residual r): a cold start when it did not, then the normal, the overlap, the
-// point.
 // The geometry the lanes of pairContactBatch computed after a converged solve: the midway
 // normal, the overlap and the support points along it, the contact point.
 struct LaneGeom {
@@ -334,6 +331,10 @@ struct LaneGeom {
   double depth;
   Vec3 sa, sb, point;
 };
+
+// The rest of pairContact once the warm Newton solve has run (ok: it converged at (st.z,
+// st.mu) with residual r): a cold start when it did not, then the normal, the overlap, the
+// point; with lane (a converged lane's geometry) only the refinement the options ask for.
 
 ContactGeom finishPair(const Superquadric& A, const Pose& pa, const Superquadric& B,
                        const Pose& pb, MidwayHistory& hist, SolveInfo& si,
@@ -353,7 +354,8 @@ ContactGeom finishPair(const Superquadric& A, const Pose& pa, const Superquadric
     const Vec3 ea = A.exponents(), eb = B.exponents();
     const bool integer = A.integerExponents() && B.integerExponents();
     int K = std::max(1, opt.continuation_stages);
-    if (integer) K = std::max(1, std::min(K, static_cast<int>(std::max(ea.maxCoeff(), eb.maxCoeff())) - 2));
+    if (integer)
+      K = std::max(1, std::min(K, static_cast<int>(std::max(ea.maxCoeff(), eb.maxCoeff())) - 2));
     auto stage = [integer](const Vec3& e, double t) {
       Vec3 s = Vec3::Constant(2.0) + t * (e - Vec3::Constant(2.0));
       return integer ? Vec3(s.array().round()) : s;

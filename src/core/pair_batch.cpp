@@ -11,6 +11,11 @@
 // same stopping rules; it multiplies by the reciprocals of the factor's diagonal where newton()
 // divides, so the two agree to rounding, not bit for bit. Lanes that have stopped are carried
 // along (masked) until all have.
+//
+// After the solve, finish() computes each lane's geometry (finishPair's normal, support points,
+// overlap and contact point) in the same way, and the floor lanes (FloorLanes) floorContact's
+// lowest point; both take the support points' roots from intRoot's tables (int_root.h), per
+// lane, so those are Superquadric::support's bits.
 #include "pair_batch.h"
 
 #include <cmath>
@@ -266,7 +271,7 @@ __attribute__((target("avx512f"))) void solveAvx512(PairLanes& B, int n, int max
 
 // ---------------------------------------------------------------------------------------
 // finish(): the normal, the overlap, the support points and the contact point of every lane,
-// as finishPair (contact.cpp) computes them from a converged solve with the default options
+// as finishPair (contact.cpp) computes them from a converged solve (before any refinement)
 
 // w^(1/k) for w >= 0 as intRoot gives it (k = 1, sqrt for k = 2, else the table core: the same
 // bits); a w that is neither zero nor a positive normal number sets bad. Without a branch (the
@@ -396,14 +401,17 @@ DS_INLINE void finishLanes(PairLanes& B) {
     const double c2 = y2 / l22, c1 = (y1 - l21 * c2) / l11, c0 = (y0 - l10 * c1 - l20 * c2) / l00;
     const bool pd = !(bad0 | bad1 | bad2);
     const double base[3] = {pd ? c0 : x[0], pd ? c1 : x[1], pd ? c2 : x[2]};
-    const double plane = 0.5 * (u[0] * (sa[0] + sb[0]) + u[1] * (sa[1] + sb[1]) + u[2] * (sa[2] + sb[2]));
+    const double plane =
+        0.5 * (u[0] * (sa[0] + sb[0]) + u[1] * (sa[1] + sb[1]) + u[2] * (sa[2] + sb[2]));
     const double off = plane - (u[0] * base[0] + u[1] * base[1] + u[2] * base[2]);
     double p[3];
     for (int i = 0; i < 3; ++i) p[i] = base[i] + u[i] * off;
     for (int i = 0; i < 3; ++i) pt[i][l] = p[i];
     dep[l] = depth;
-    good[l] = (badA[l] == 0.0) & (badB[l] == 0.0) & finite(depth) & finite(p[0]) & finite(p[1]) & finite(p[2]) &
-                      finite(u[0]) & finite(u[1]) & finite(u[2]) ? 1.0 : 0.0;
+    good[l] = (badA[l] == 0.0) & (badB[l] == 0.0) & finite(depth) & finite(p[0]) &
+                      finite(p[1]) & finite(p[2]) & finite(u[0]) & finite(u[1]) & finite(u[2])
+                  ? 1.0
+                  : 0.0;
   }
   LANES {
     for (int i = 0; i < 3; ++i) {
@@ -435,7 +443,8 @@ DS_INLINE void floorLanes(FloorLanes& F) {
     double y[3];
     for (int i = 0; i < 3; ++i) y[i] = (d[i] < 0.0 ? -1.0 : 1.0) * F.h[i] * (t[i] / rs);
     for (int r = 0; r < 3; ++r)
-      low[r][l] = F.P[r][l] + (F.R[3 * r][l] * y[0] + F.R[3 * r + 1][l] * y[1] + F.R[3 * r + 2][l] * y[2]);
+      low[r][l] =
+          F.P[r][l] + (F.R[3 * r][l] * y[0] + F.R[3 * r + 1][l] * y[1] + F.R[3 * r + 2][l] * y[2]);
     bads[l] = bad;
   }
   LANES {
