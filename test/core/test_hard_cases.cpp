@@ -34,7 +34,7 @@ double bodyEnergy(const World& w) { return w.kineticEnergy() + w.potentialEnergy
 
 /// The model's mechanical energy: the bodies' and the contact springs' (World::elasticEnergy,
 /// ~1e-5 J in the fallen row). Without impacts this is what cannot rise: KE + PE alone rises by
-/// up to 1.9e-8 J after the wave while a settling domino's contacts unload (doc/accuracy.md).
+/// up to 2.7e-8 J after the wave while a settling domino's contacts unload (doc/accuracy.md).
 double energy(const World& w) { return bodyEnergy(w) + w.elasticEnergy(); }
 
 double worstQuatError(const World& w) {
@@ -193,7 +193,7 @@ INSTANTIATE_TEST_SUITE_P(
                       std::make_pair(0.0, true), std::make_pair(0.5, true)));
 
 // The paper row, 60 s, seeds 1..8: after the wave (over by ~1 s) the model's energy does not
-// rise (its largest rise over seeds 1..8 is 3.4e-9 J; KE + PE alone rises by up to 1.9e-8 J),
+// rise (its largest rise over seeds 1..8 is 3.7e-9 J; KE + PE alone rises by up to 2.7e-8 J),
 // every body falls asleep, and over the last 30 s nothing moves (sleeping freezes the resting
 // bodies; with sleeping off they creep, doc/accuracy.md). ~1 s a seed.
 class SixtySecondsAfterTheWave : public ::testing::TestWithParam<std::uint64_t> {};
