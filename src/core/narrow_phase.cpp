@@ -5,14 +5,9 @@
 namespace domino_sim {
 namespace core {
 
-namespace {
-
-// The whole metres of p, towards zero: (0, 0, 0) within a metre of the origin.
 Vec3 wholeMetres(const Vec3& p) {
   return Vec3(std::trunc(p.x()), std::trunc(p.y()), std::trunc(p.z()));
 }
-
-}  // namespace
 
 bool preparePair(const Model& m, int a, int b, const SimState& st, const BodyWork& bw,
                  std::uint64_t eval, PairContact& c, WorldStats& stats, PairJob& job,

@@ -289,19 +289,15 @@ bool World::collide(Pass pass) {
 
   // the floor contacts to evaluate: the awake bodies', and at the very first step also
   // those of the resting bodies (their contacts begin then, as every body's does)
-  const bool all_floor = st_.steps == 0 && pass == Pass::kStep && !rest_.empty();
-  auto forEachFloor = [&](auto&& f) {
-    if (!m_.floor) return true;
-    if (all_floor) {
+  floor_ids_.clear();
+  if (m_.floor) {
+    if (st_.steps == 0 && pass == Pass::kStep && !rest_.empty()) {
       for (std::size_t i = 0; i < bodyCount(); ++i)
-        if (st_.awake[i] || rest_of_[i] >= 0)
-          if (!f(static_cast<int>(i))) return false;
-      return true;
+        if (st_.awake[i] || rest_of_[i] >= 0) floor_ids_.push_back(static_cast<int>(i));
+    } else {
+      floor_ids_.assign(awake.begin(), awake.end());
     }
-    for (const int i : awake)
-      if (!f(i)) return false;
-    return true;
-  };
+  }
 
   // forces: gravity, then Eqs. (1)-(2) at every touching contact (pairs by body pair, then
   // the floor); an overlap beyond the bound is a numerical blow-up
@@ -330,11 +326,6 @@ bool World::collide(Pass pass) {
                                       !c.state.active && st_.steps > 0);
   }
   // the floor contacts' geometry (together in SIMD lanes with pair_batch)
-  floor_ids_.clear();
-  forEachFloor([&](int i) {
-    floor_ids_.push_back(i);
-    return true;
-  });
   floor_jobs_.resize(floor_ids_.size());
   for (std::size_t n = 0; n < floor_ids_.size(); ++n) {
     const int i = floor_ids_[n];
@@ -346,12 +337,12 @@ bool World::collide(Pass pass) {
   } else {
     for (FloorJob& j : floor_jobs_) j.geom = floorContact(*j.s, j.p);
   }
-  std::size_t floor_n = 0;
-  const bool floor_ok = forEachFloor([&](int i) {
+  for (std::size_t n = 0; n < floor_ids_.size(); ++n) {
+    const int i = floor_ids_[n];
     ContactState& fs = floor_[i];
     if (predicting_) undo_.floor.emplace_back(i, fs);
-    fs.geom = floor_jobs_[floor_n++].geom;
-    if (fs.geom.depth <= 0.0) return true;
+    fs.geom = floor_jobs_[n].geom;
+    if (fs.geom.depth <= 0.0) continue;
     if (fs.geom.depth > m_.maxFloorDepthOf(i)) {
       fail("numerical blow-up: overlap " + fmtDouble(fs.geom.depth) + " m between " + domino(i) +
            " and the floor exceeds the bound " + fmtDouble(m_.maxFloorDepthOf(i)) +
@@ -361,9 +352,7 @@ bool World::collide(Pass pass) {
     }
     fs.force = applyContactForce(m_.floorLawOf(i), -1, i, fs.geom, dt, fs.delta_t, st_, bw_,
                                  !fs.active && st_.steps > 0);
-    return true;
-  });
-  if (!floor_ok) return false;
+  }
 
   // contact state: begin and end events, and the wave's first contacts
   for (const int k : touched_) {
@@ -383,15 +372,14 @@ bool World::collide(Pass pass) {
     c.have_last_depth = c.near;
     c.last_depth = c.near ? c.state.geom.depth : 0.0;
   }
-  forEachFloor([&](int i) {
+  for (const int i : floor_ids_) {
     ContactState& fs = floor_[i];
     const Transition tr = advanceContact(fs, fs.geom.depth > 0.0, t);
     if (tr != Transition::kNone) {
       if (floor_events_) events_.push_back(contactEvent(-1, i, tr, fs, t));
       active_ += tr == Transition::kBegan ? 1 : -1;
     }
-    return true;
-  });
+  }
   stats_.contacts = active_;
   return true;
 }
@@ -630,8 +618,7 @@ double World::elasticEnergy() const {
       double depth = 0.0;
       if (st_.awake[l.a] || st_.awake[l.b]) {
         // in the frame narrow_phase.cpp solves in (the whole metres of body a's position)
-        const Vec3 shift(std::trunc(st_.x[l.a].x()), std::trunc(st_.x[l.a].y()),
-                         std::trunc(st_.x[l.a].z()));
+        const Vec3 shift = wholeMetres(st_.x[l.a]);
         Pose pa = pose(l.a), pb = pose(l.b);
         pa.pos -= shift;
         pb.pos -= shift;

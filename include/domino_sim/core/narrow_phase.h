@@ -24,6 +24,9 @@ bool preparePair(const Model& m, int a, int b, const SimState& st, const BodyWor
                  std::uint64_t eval, PairContact& c, WorldStats& stats, PairJob& job,
                  Vec3& shift);
 void finishPairSolve(const PairJob& job, const Vec3& shift, PairContact& c, WorldStats& stats);
+/// The whole metres of p, towards zero ((0, 0, 0) within a metre of the origin): a pair is
+/// solved in the frame moved by those of body a's position (preparePair).
+Vec3 wholeMetres(const Vec3& p);
 /// The pair solver's options for the model's contact settings.
 PairSolverOptions pairOptions(const Model& m);
 
