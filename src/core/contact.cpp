@@ -528,7 +528,11 @@ void pairContactBatch(PairJob* jobs, int n, const PairSolverOptions& opt, PairBa
       lanes.finish(m, isa);
       for (int l = 0; l < m; ++l) {
         const int k = idx[l];
-        ok[k] = lanes.getLane(l, starts[k].z, starts[k].mu, rs[k], &J[k].info.iterations);
+        // (finishPair reads the residual only without the lane's geometry, or to place the
+        // point after a refinement)
+        const bool residual = !lanes.fin[l] || opt.refine_iterations > 0;
+        ok[k] = lanes.getLane(l, starts[k].z, starts[k].mu, residual ? &rs[k] : nullptr,
+                              &J[k].info.iterations);
         if (lanes.fin[l]) {
           LaneGeom& g = lane_geom[k];
           g.normal = Vec3(lanes.nrm[0][l], lanes.nrm[1][l], lanes.nrm[2][l]);

@@ -584,10 +584,12 @@ void FloorLanes::run(int n, PairBatchIsa isa) {
   }
 }
 
-bool PairLanes::getLane(int l, Vec3& zl, double& mul, Residual& r, int* iterations) const {
+bool PairLanes::getLane(int l, Vec3& zl, double& mul, Residual* res, int* iterations) const {
   zl = Vec3(z[0][l], z[1][l], z[2][l]);
   mul = mu[l];
   if (iterations) *iterations = iters[l];
+  if (!res) return ok[l] != 0;
+  Residual& r = *res;
   r.a.f = fa[l];
   r.b.f = fb[l];
   static constexpr int kR[6] = {0, 0, 0, 1, 1, 2}, kC[6] = {0, 1, 2, 1, 2, 2};

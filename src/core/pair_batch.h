@@ -63,8 +63,9 @@ struct alignas(64) PairLanes {
   /// After solve(), for finishable shapes: what pairContact computes from a converged
   /// solve with the default options (support overlap, no refinement), in every lane < n.
   void finish(int n, PairBatchIsa isa);
-  /// Lane l's result: returns converged; z, mu and the residual at the solution.
-  bool getLane(int l, Vec3& z, double& mu, Residual& r, int* iterations) const;
+  /// Lane l's result: returns converged; z, mu and (res not null) the residual at the
+  /// solution.
+  bool getLane(int l, Vec3& z, double& mu, Residual* res, int* iterations) const;
 };
 
 /// The lanes of a batched floor evaluation: one shape of equal integer exponents, a pose
