@@ -422,7 +422,9 @@ DS_INLINE void finishLanes(PairLanes& B) {
   }
 }
 
-// the lowest point of every lane: floorContact, operation for operation
+// the lowest point of every lane: the support point in -z (floorContact's direction
+// (-R(2, 0), -R(2, 1), -R(2, 2)) comes out of supportOne's R^T u exactly, but for the sign of a
+// zero component, which neither |d| nor d < 0 sees)
 template <int V>
 DS_INLINE void floorLanes(FloorLanes& F) {
   const IntRootK &R1 = *F.r1, &Re = *F.re;
@@ -430,22 +432,9 @@ DS_INLINE void floorLanes(FloorLanes& F) {
   // vectorizer, which would then not vectorize the loop)
   double low[3][W], bads[W];
   LANES {
-    double bad = 0.0;
-    double d[3], t[3], sum = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      d[i] = -F.R[6 + i][l];
-      const double w = std::abs(d[i]) * F.h[i];
-      const double r = laneRoot(w, R1, bad);
-      t[i] = w > 0.0 ? r : 0.0;
-      sum += w * t[i];
-    }
-    const double rs = laneRoot(sum, Re, bad);
-    double y[3];
-    for (int i = 0; i < 3; ++i) y[i] = (d[i] < 0.0 ? -1.0 : 1.0) * F.h[i] * (t[i] / rs);
-    for (int r = 0; r < 3; ++r)
-      low[r][l] =
-          F.P[r][l] + (F.R[3 * r][l] * y[0] + F.R[3 * r + 1][l] * y[1] + F.R[3 * r + 2][l] * y[2]);
-    bads[l] = bad;
+    double bad = 0.0, s[3];
+    supportOne(F.R, F.P, F.h, R1, Re, l, 0.0, 0.0, -1.0, s, bad);
+    low[0][l] = s[0], low[1][l] = s[1], low[2][l] = s[2], bads[l] = bad;
   }
   LANES {
     for (int r = 0; r < 3; ++r) F.low[r][l] = low[r][l];
@@ -560,7 +549,8 @@ void PairLanes::finish(int n, PairBatchIsa isa) {
 void FloorLanes::setShape(const Superquadric& s) {
   r1 = s.supportRootEm1();
   re = s.supportRootE();
-  for (int i = 0; i < 3; ++i) h[i] = s.half()[i];
+  for (int i = 0; i < 3; ++i)
+    for (int l = 0; l < W; ++l) h[i][l] = s.half()[i];
 }
 
 void FloorLanes::setLane(int l, const Pose& p) {

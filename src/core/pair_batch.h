@@ -73,7 +73,7 @@ struct alignas(64) PairLanes {
 struct alignas(64) FloorLanes {
   static constexpr int W = kPairLanes;
   const IntRootK *r1 = nullptr, *re = nullptr;  ///< (e-1)-th and e-th roots
-  double h[3];                                  ///< half lengths (m)
+  double h[3][W];                               ///< half lengths (m), the same in every lane
   double R[9][W], P[3][W];                      ///< rotations (row-major), centres
   double low[3][W];                             ///< out: the lowest point (m)
   int bad[W];                                   ///< out: an input the lane does not take
