@@ -335,7 +335,6 @@ struct LaneGeom {
 // The rest of pairContact once the warm Newton solve has run (ok: it converged at (st.z,
 // st.mu) with residual r): a cold start when it did not, then the normal, the overlap, the
 // point; with lane (a converged lane's geometry) only the refinement the options ask for.
-
 ContactGeom finishPair(const Superquadric& A, const Pose& pa, const Superquadric& B,
                        const Pose& pb, MidwayHistory& hist, SolveInfo& si,
                        const PairSolverOptions& opt, PairStart st, bool ok, Residual& r,
