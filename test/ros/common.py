@@ -50,13 +50,27 @@ class Collector:
         with self.lock:
             return self.states[-1] if self.states else None
 
-    def wait_state(self, pred, timeout=60.0):
-        """Wall-clock wait for a wave_state satisfying pred; returns it or None."""
+    def state_count(self):
+        with self.lock:
+            return len(self.states)
+
+    def wait_state(self, pred, timeout=60.0, since=None):
+        """Wall-clock wait for a wave_state satisfying pred; returns it or None. By default the
+        latest state is checked; with since (a state_count() taken earlier) every state received
+        from then on, in order, so that one passing faster than the polling is not missed
+        (at real_time_factor 0 a short episode runs through in milliseconds)."""
         end = time.monotonic() + timeout
         while time.monotonic() < end and not rospy.is_shutdown():
-            s = self.last_state()
-            if s is not None and pred(s):
-                return s
+            if since is None:
+                s = self.last_state()
+                if s is not None and pred(s):
+                    return s
+            else:
+                with self.lock:
+                    fresh = self.states[since:]
+                for s in fresh:
+                    if pred(s):
+                        return s
             time.sleep(0.02)
         return None
 

@@ -50,9 +50,13 @@ class TestFinish(unittest.TestCase):
     def test_2_a_push_sets_it_off_again(self):
         s0 = self.wait_finished(1)
         self.assertIsNotNone(s0)
+        before = self.c.state_count()
         res = rospy.ServiceProxy(NODE + "/push", Trigger)()
         self.assertTrue(res.success, res.message)
-        s = self.c.wait_state(lambda s: s.sim_time > s0.sim_time and s.status == "running", 20)
+        # (every state since the push: at real_time_factor 0 the running part lasts ~0.2 s
+        # of simulated time, a few ms of wall time, and may be over before the next poll)
+        s = self.c.wait_state(lambda s: s.sim_time > s0.sim_time and s.status == "running", 20,
+                              since=before)
         self.assertIsNotNone(s, "no running state after the push")
         self.assertEqual(s.end_reason, "running")
         # the fallen row cannot fall again; once nothing moves the episode (whose last domino
